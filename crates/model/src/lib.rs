@@ -1,1 +1,38 @@
-//! placeholder
+//! The slung load with a reaction wheel: mass properties, aerodynamics,
+//! stability derivatives and the characteristic quartics of the seed,
+//! "Dynamics of Slung Bodies Utilizing a Rotating Wheel for Stability".
+//!
+//! * Longitudinal quartic, seed Eq. (3) with `B' = Bb + C1`:
+//!   `a0 = m B' l²`, `a1 = −(a²B'Zw + h²B'Xu)`, `a2 = −(l² m U0 Mw + (l²/a) B' X0)`,
+//!   `a3 = h² U0 Xu Mw + a² Mw X0`, `a4 = (l²/a) X0 U0 Mw`.
+//! * Lateral quartic, seed Eq. (4) with `H = C1 ω1`:
+//!   `a0 = m C'`, `a1 = −Yv C'`, `a2 = −X0 C'/a + Nv m U0 + H² m/A'`,
+//!   `a3 = −(Nv X0 + H² Yv/A')`, `a4 = −(Nv U0 X0/a + H² X0/(a A'))`.
+//!
+//! Both are the determinants of the seed's matrices (1) and (2), which
+//! [`eom`] builds as polynomial matrices in λ so that the expansions can be
+//! checked rather than trusted.
+//!
+//! ```
+//! use model::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
+//! let system = SlungLoad {
+//!     units: Units::Imperial,
+//!     load: Load { length: 20.0, width: 8.0, height: 8.0, weight: 10_000.0, gyration: None },
+//!     aero: Aero {
+//!         reference_area: 64.0, reference_length: 20.0, cd: 0.8, cl_alpha: 0.5,
+//!         cm_alpha: -1.0, cy_beta: -1.5, cn_beta: 0.3, air_density: 0.002377,
+//!     },
+//! };
+//! let flight = system.flight(0.05);
+//! let mass = system.mass(&Wheel::none());
+//! let lateral = model::lateral_quartic(&mass, &flight, 100.0);
+//! assert!(lateral.iter().all(|&a| a > 0.0));
+//! ```
+#![warn(missing_docs)]
+
+pub mod eom;
+pub mod quartic;
+pub mod system;
+
+pub use quartic::{Mode, lateral_quartic, longitudinal_quartic, quartic};
+pub use system::{Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape};

@@ -1,1 +1,14 @@
-//! placeholder
+//! The sizing problem and its solver (DESIGN §3): a [`problem::Problem`]
+//! read from a problem file states what must hold — margins of both modes
+//! over the whole flight envelope, bounds on the wheel — and the solver
+//! finds the Pareto front between wheel weight and spin energy.
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod problem;
+pub mod cable;
+pub mod envelope;
+pub mod solver;
+pub mod spin;
+
+pub use solver::{Active, Certificate, Diagnosis, FrontPoint, Solution, SolveSettings, Status, solve};

@@ -1,0 +1,340 @@
+//! The physical system: units, the box, the wheel, the aerodynamics, and
+//! what follows from them at a flight condition (DESIGN §1).
+
+use serde::{Deserialize, Serialize};
+
+/// The unit system of a problem; everything inside is consistent in it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Units {
+    /// ft, lbf, slug, s.
+    Imperial,
+    /// m, N, kg, s.
+    Si,
+}
+
+impl Units {
+    /// Standard gravity in this system.
+    pub fn gravity(self) -> f64 {
+        match self {
+            Units::Imperial => 32.174,
+            Units::Si => 9.80665,
+        }
+    }
+
+    /// The name used in files: `"imperial"` or `"si"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Units::Imperial => "imperial",
+            Units::Si => "si",
+        }
+    }
+
+    /// Unit of length.
+    pub fn length(self) -> &'static str {
+        match self {
+            Units::Imperial => "ft",
+            Units::Si => "m",
+        }
+    }
+
+    /// Unit of force (weights).
+    pub fn force(self) -> &'static str {
+        match self {
+            Units::Imperial => "lbf",
+            Units::Si => "N",
+        }
+    }
+
+    /// Unit of mass.
+    pub fn mass(self) -> &'static str {
+        match self {
+            Units::Imperial => "slug",
+            Units::Si => "kg",
+        }
+    }
+
+    /// Unit of energy.
+    pub fn energy(self) -> &'static str {
+        match self {
+            Units::Imperial => "ft·lbf",
+            Units::Si => "J",
+        }
+    }
+
+    /// Unit of speed.
+    pub fn speed(self) -> &'static str {
+        match self {
+            Units::Imperial => "ft/s",
+            Units::Si => "m/s",
+        }
+    }
+
+    /// Unit of angular momentum.
+    pub fn angular_momentum(self) -> &'static str {
+        match self {
+            Units::Imperial => "slug·ft²/s",
+            Units::Si => "kg·m²/s",
+        }
+    }
+
+    /// Unit of air density.
+    pub fn density(self) -> &'static str {
+        match self {
+            Units::Imperial => "slug/ft³",
+            Units::Si => "kg/m³",
+        }
+    }
+}
+
+/// The slung box, wheel included in its weight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Load {
+    /// `Lx`, along the flight path.
+    pub length: f64,
+    /// `Ly`.
+    pub width: f64,
+    /// `Lz`.
+    pub height: f64,
+    /// Total slung weight `W` (box + cargo + wheel).
+    pub weight: f64,
+    /// Radii of gyration about x, y, z of the box without wheel; `None`
+    /// means a uniform solid box.
+    pub gyration: Option<[f64; 3]>,
+}
+
+impl Load {
+    /// Squared radii of gyration `(kx², ky², kz²)` of the box without wheel.
+    pub fn gyration_squared(&self) -> [f64; 3] {
+        match self.gyration {
+            Some([kx, ky, kz]) => [kx * kx, ky * ky, kz * kz],
+            None => {
+                let (lx2, ly2, lz2) = (
+                    self.length * self.length,
+                    self.width * self.width,
+                    self.height * self.height,
+                );
+                [(ly2 + lz2) / 12.0, (lx2 + lz2) / 12.0, (lx2 + ly2) / 12.0]
+            }
+        }
+    }
+
+    /// The largest wheel radius that fits: the wheel spins about the y axis,
+    /// so it lies in the x–z plane.
+    pub fn max_wheel_radius(&self) -> f64 {
+        0.5 * self.length.min(self.height)
+    }
+}
+
+/// Aerodynamic coefficients, slopes per radian, Poli & Cromack sign
+/// conventions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aero {
+    /// `S`.
+    pub reference_area: f64,
+    /// `b` and `c̄`.
+    pub reference_length: f64,
+    /// `CD`.
+    pub cd: f64,
+    /// `CLα`.
+    pub cl_alpha: f64,
+    /// `Cmα`.
+    pub cm_alpha: f64,
+    /// `CYβ`.
+    pub cy_beta: f64,
+    /// `Cnβ`.
+    pub cn_beta: f64,
+    /// `ρ`.
+    pub air_density: f64,
+}
+
+/// Shape of the wheel, which fixes its inertia factors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WheelShape {
+    /// Uniform disk: `C1 = ½ m1 r²`, `A1 = ¼ m1 r²`.
+    Disk,
+    /// Thin ring: `C1 = m1 r²`, `A1 = ½ m1 r²`.
+    Ring,
+}
+
+impl WheelShape {
+    /// Polar inertia factor `kp` in `C1 = kp m1 r²`.
+    pub fn polar_factor(self) -> f64 {
+        match self {
+            WheelShape::Disk => 0.5,
+            WheelShape::Ring => 1.0,
+        }
+    }
+
+    /// Transverse inertia factor `kt` in `A1 = kt m1 r²`.
+    pub fn transverse_factor(self) -> f64 {
+        match self {
+            WheelShape::Disk => 0.25,
+            WheelShape::Ring => 0.5,
+        }
+    }
+
+    /// The name used in files: `"disk"` or `"ring"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            WheelShape::Disk => "disk",
+            WheelShape::Ring => "ring",
+        }
+    }
+}
+
+/// A reaction wheel: a design point of the sizing problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wheel {
+    /// Disk or ring.
+    pub shape: WheelShape,
+    /// Weight fraction `w = W1/W`.
+    pub fraction: f64,
+    /// Radius `r`.
+    pub radius: f64,
+    /// Spin rate `ω1`, rad/s.
+    pub spin: f64,
+}
+
+impl Wheel {
+    /// No wheel at all (`w = 0`): the seed's box alone.
+    pub fn none() -> Self {
+        Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.0,
+            radius: 0.0,
+            spin: 0.0,
+        }
+    }
+
+    /// Rim speed `ω1 r`.
+    pub fn tip_speed(&self) -> f64 {
+        self.spin * self.radius
+    }
+}
+
+/// The slung system: what a problem file's `units`, `[load]` and `[aero]`
+/// describe.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlungLoad {
+    /// Unit system of every number here.
+    pub units: Units,
+    /// The box.
+    pub load: Load,
+    /// Its aerodynamics.
+    pub aero: Aero,
+}
+
+/// Inertias of box plus wheel that enter Eqs. (3) and (4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// Total mass `m = W/g`.
+    pub m: f64,
+    /// Wheel mass `m1 = w m`.
+    pub m1: f64,
+    /// Wheel polar inertia `C1 = kp m1 r²`.
+    pub c1: f64,
+    /// `A' = Ab + A1` (roll).
+    pub a_roll: f64,
+    /// `B' = Bb + C1` (pitch; the seed drops `C1`, we keep it).
+    pub b_pitch: f64,
+    /// `C' = Cb + A1` (yaw).
+    pub c_yaw: f64,
+    /// Angular momentum of the wheel `H = C1 ω1`.
+    pub h: f64,
+}
+
+impl MassProperties {
+    /// Spin energy `E = ½ C1 ω1²`.
+    pub fn spin_energy(&self) -> f64 {
+        if self.c1 > 0.0 {
+            0.5 * self.h * self.h / self.c1
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Everything at one drag-to-weight ratio δ that does not depend on the
+/// cable or the wheel: steady flight and the stability derivatives
+/// (per unit velocity, DESIGN §1). Steady state has α = β = 0, so
+/// `Z0 = Zu = Mu = Lv = Xw = 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightCondition {
+    /// δ = D/W.
+    pub drag_to_weight: f64,
+    /// Drag `D = δW`.
+    pub drag: f64,
+    /// Dynamic pressure `q = D/(S CD)`.
+    pub dynamic_pressure: f64,
+    /// Speed `U0 = sqrt(2q/ρ)`.
+    pub u0: f64,
+    /// `sin γ`, the cable's trail angle from the vertical (`tan γ = δ`).
+    pub sin_gamma: f64,
+    /// `cos γ`.
+    pub cos_gamma: f64,
+    /// `X0 = −D`.
+    pub x0: f64,
+    /// `Xu = −2D/U0`.
+    pub xu: f64,
+    /// `Zw = −qS(CLα + CD)/U0`.
+    pub zw: f64,
+    /// `Mw = qS c̄ Cmα/U0`.
+    pub mw: f64,
+    /// `Yv = qS CYβ/U0`.
+    pub yv: f64,
+    /// `Nv = qS b Cnβ/U0`.
+    pub nv: f64,
+}
+
+impl SlungLoad {
+    /// Total mass `m = W/g`.
+    pub fn total_mass(&self) -> f64 {
+        self.load.weight / self.units.gravity()
+    }
+
+    /// Inertias of box and wheel (DESIGN §1).
+    pub fn mass(&self, wheel: &Wheel) -> MassProperties {
+        let m = self.total_mass();
+        let m1 = wheel.fraction * m;
+        let mb = m - m1;
+        let [kx2, ky2, kz2] = self.load.gyration_squared();
+        let r2 = wheel.radius * wheel.radius;
+        let c1 = wheel.shape.polar_factor() * m1 * r2;
+        let a1 = wheel.shape.transverse_factor() * m1 * r2;
+        MassProperties {
+            m,
+            m1,
+            c1,
+            a_roll: mb * kx2 + a1,
+            b_pitch: mb * ky2 + c1,
+            c_yaw: mb * kz2 + a1,
+            h: c1 * wheel.spin,
+        }
+    }
+
+    /// Steady flight and stability derivatives at δ = D/W.
+    pub fn flight(&self, drag_to_weight: f64) -> FlightCondition {
+        let aero = &self.aero;
+        let drag = drag_to_weight * self.load.weight;
+        let q = drag / (aero.reference_area * aero.cd);
+        let u0 = (2.0 * q / aero.air_density).sqrt();
+        let qs = q * aero.reference_area;
+        let secant = drag_to_weight.hypot(1.0);
+        FlightCondition {
+            drag_to_weight,
+            drag,
+            dynamic_pressure: q,
+            u0,
+            sin_gamma: drag_to_weight / secant,
+            cos_gamma: 1.0 / secant,
+            x0: -drag,
+            xu: -2.0 * drag / u0,
+            zw: -qs * (aero.cl_alpha + aero.cd) / u0,
+            mw: qs * aero.reference_length * aero.cm_alpha / u0,
+            yv: qs * aero.cy_beta / u0,
+            nv: qs * aero.reference_length * aero.cn_beta / u0,
+        }
+    }
+}

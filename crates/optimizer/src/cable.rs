@@ -1,0 +1,148 @@
+//! Which cable lengths are stable at one drag-to-weight ratio, found
+//! numerically from the quartics: the margin is scanned over a logarithmic
+//! range of lengths to bracket every crossing, then each crossing is solved
+//! with Brent's method. No closed form is used here; DESIGN §2's closed
+//! forms are the tests' oracles.
+
+use argmin::core::{CostFunction, Executor};
+use argmin::solver::brent::BrentRoot;
+use model::{Mode, SlungLoad, Wheel, quartic};
+use stability::quartic_eta;
+
+/// Scan points per decade of cable length: a margin that crossed twice
+/// within one step (a factor of 10^(1/32) ≈ 7.5 % in length) would be missed.
+const SCAN_PER_DECADE: usize = 32;
+/// Scanned range, as multiples of the box's largest dimension.
+const SCAN_FROM: f64 = 1e-3;
+const SCAN_TO: f64 = 1e6;
+/// Relative accuracy of each crossing.
+const ROOT_TOLERANCE: f64 = 1e-13;
+
+/// The cable lengths at which a mode meets a margin: a union of open
+/// intervals `(lo, hi)`, shortest first. `lo = 0` means "however short",
+/// `hi = ∞` "however long" (both judged at the ends of the scanned range).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StableCables {
+    /// The intervals, disjoint and increasing.
+    pub intervals: Vec<(f64, f64)>,
+}
+
+impl StableCables {
+    /// The shortest stable cable: `∞` when none is stable, `0` when every
+    /// short cable is.
+    pub fn shortest(&self) -> f64 {
+        self.intervals.first().map_or(f64::INFINITY, |iv| iv.0)
+    }
+
+    /// The upper end of the first stable interval: finite when the mode is
+    /// stable only below some length (e.g. lateral with `−CYβ < CD`), `∞`
+    /// when every cable longer than [`Self::shortest`] is, and `∞` when
+    /// none is stable.
+    pub fn first_upper(&self) -> f64 {
+        self.intervals.first().map_or(f64::INFINITY, |iv| iv.1)
+    }
+
+    /// Whether length `l` lies in a stable interval.
+    pub fn contains(&self, l: f64) -> bool {
+        self.intervals.iter().any(|&(lo, hi)| lo < l && l < hi)
+    }
+}
+
+/// The margin of one mode as a function of cable length, at fixed δ and wheel.
+#[derive(Clone, Copy)]
+struct MarginInLength {
+    mode: Mode,
+    mass: model::MassProperties,
+    flight: model::FlightCondition,
+    threshold: f64,
+}
+
+impl MarginInLength {
+    /// `η(l) − threshold`; `−∞` where a coefficient is not positive.
+    fn excess(&self, l: f64) -> f64 {
+        quartic_eta(&quartic(self.mode, &self.mass, &self.flight, l)) - self.threshold
+    }
+}
+
+impl CostFunction for MarginInLength {
+    type Param = f64;
+    type Output = f64;
+    fn cost(&self, l: &f64) -> Result<f64, argmin::core::Error> {
+        Ok(self.excess(*l))
+    }
+}
+
+/// The cable lengths at which `mode` has Hurwitz margin `η > threshold`
+/// (`threshold = 0`: plain stability, the seed's Figs. 2–6) at drag-to-weight
+/// ratio `drag_to_weight`, with the given wheel.
+pub fn stable_cable_lengths(
+    system: &SlungLoad,
+    wheel: &Wheel,
+    mode: Mode,
+    drag_to_weight: f64,
+    threshold: f64,
+) -> StableCables {
+    let margin = MarginInLength {
+        mode,
+        mass: system.mass(wheel),
+        flight: system.flight(drag_to_weight),
+        threshold,
+    };
+    let load = &system.load;
+    let scale = load.length.max(load.width).max(load.height);
+    let (from, to) = (SCAN_FROM * scale, SCAN_TO * scale);
+    let steps = (SCAN_PER_DECADE as f64 * (to / from).log10()).ceil() as usize;
+    let ratio = (to / from).powf(1.0 / steps as f64);
+
+    let mut intervals = Vec::new();
+    let mut prev_l = from;
+    let mut prev_ok = margin.excess(from) > 0.0;
+    let mut open_at = prev_ok.then_some(0.0);
+    for i in 1..=steps {
+        let l = if i == steps { to } else { from * ratio.powi(i as i32) };
+        let ok = margin.excess(l) > 0.0;
+        if ok != prev_ok {
+            let crossing = crossing(&margin, prev_l, l);
+            match open_at.take() {
+                Some(lo) => intervals.push((lo, crossing)),
+                None => open_at = Some(crossing),
+            }
+        }
+        prev_l = l;
+        prev_ok = ok;
+    }
+    if let Some(lo) = open_at {
+        intervals.push((lo, f64::INFINITY));
+    }
+    StableCables { intervals }
+}
+
+/// The length in `(lo, hi)` where the margin's sign changes. Bisection
+/// while an end has no finite margin (a coefficient changes sign there and
+/// the margin jumps), then Brent.
+fn crossing(margin: &MarginInLength, mut lo: f64, mut hi: f64) -> f64 {
+    let lo_ok = margin.excess(lo) > 0.0;
+    loop {
+        let (f_lo, f_hi) = (margin.excess(lo), margin.excess(hi));
+        if f_lo.is_finite() && f_hi.is_finite() {
+            break;
+        }
+        if hi - lo <= ROOT_TOLERANCE * hi {
+            return 0.5 * (lo + hi);
+        }
+        let mid = 0.5 * (lo + hi);
+        if (margin.excess(mid) > 0.0) == lo_ok {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let solver = BrentRoot::new(lo, hi, ROOT_TOLERANCE);
+    let result = Executor::new(*margin, solver)
+        .configure(|state| state.max_iters(200))
+        .run();
+    match result {
+        Ok(res) => res.state.best_param.unwrap_or(0.5 * (lo + hi)),
+        Err(_) => 0.5 * (lo + hi),
+    }
+}

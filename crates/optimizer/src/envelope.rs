@@ -1,0 +1,366 @@
+//! The worst case of a function over the continuous flight envelope
+//! `[δlo, δhi] × [llo, lhi]`.
+//!
+//! A grid is evaluated (in parallel when it is large), every local minimum
+//! of the grid is refined — Brent along the edge it lies on, Nelder–Mead
+//! inside — and, for a certificate, the result is confirmed on a grid ten
+//! times denser along each axis, refining again from anything lower found
+//! there. Nothing assumes that the worst case sits at a corner.
+
+use std::cell::Cell;
+
+use argmin::core::{CostFunction, Executor};
+use argmin::solver::brent::BrentOpt;
+use argmin::solver::neldermead::NelderMead;
+use model::{FlightCondition, SlungLoad};
+use rayon::prelude::*;
+
+use crate::problem::Envelope;
+
+/// Grids with at least this many points are evaluated with rayon.
+const PARALLEL_POINTS: usize = 4096;
+/// How many of the grid's local minima are refined, lowest first.
+const REFINED_MINIMA: usize = 4;
+/// Relative position tolerance of the refinements.
+const POSITION_TOLERANCE: f64 = 1e-10;
+/// How much denser the confirming grid is along each axis.
+pub const CONFIRM_FACTOR: usize = 10;
+
+/// Points of an envelope grid along each axis (both at least 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GridSize {
+    /// Along the drag-to-weight ratio.
+    pub drag_to_weight: usize,
+    /// Along the cable length.
+    pub cable_length: usize,
+}
+
+impl GridSize {
+    /// The grid with `factor` times as many intervals along each axis.
+    pub fn denser(self, factor: usize) -> GridSize {
+        GridSize {
+            drag_to_weight: (self.drag_to_weight - 1) * factor + 1,
+            cable_length: (self.cable_length - 1) * factor + 1,
+        }
+    }
+
+    /// Number of grid points.
+    pub fn points(self) -> usize {
+        self.drag_to_weight * self.cable_length
+    }
+}
+
+impl Default for GridSize {
+    fn default() -> Self {
+        GridSize {
+            drag_to_weight: 21,
+            cable_length: 11,
+        }
+    }
+}
+
+/// Where in the envelope a function takes a value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnvelopePoint {
+    /// The value there.
+    pub value: f64,
+    /// δ = D/W.
+    pub drag_to_weight: f64,
+    /// Cable length `l`.
+    pub cable_length: f64,
+}
+
+/// The lowest value found and how many evaluations it took.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Minimum {
+    /// The lowest point found.
+    pub point: EnvelopePoint,
+    /// Function evaluations spent.
+    pub evaluations: u64,
+}
+
+/// A function of the flight condition and the cable length.
+pub trait EnvelopeFn: Fn(&FlightCondition, f64) -> f64 + Sync {}
+impl<F: Fn(&FlightCondition, f64) -> f64 + Sync> EnvelopeFn for F {}
+
+/// The searched function, counting its evaluations.
+struct Counted<'a, F> {
+    system: &'a SlungLoad,
+    f: &'a F,
+    evaluations: Cell<u64>,
+}
+
+impl<F: EnvelopeFn> Counted<'_, F> {
+    fn at(&self, drag_to_weight: f64, cable_length: f64) -> EnvelopePoint {
+        self.evaluations.set(self.evaluations.get() + 1);
+        let flight = self.system.flight(drag_to_weight);
+        EnvelopePoint {
+            value: (self.f)(&flight, cable_length),
+            drag_to_weight,
+            cable_length,
+        }
+    }
+}
+
+/// A rectangle of the envelope, `[δ0, δ1] × [l0, l1]`.
+#[derive(Debug, Clone, Copy)]
+struct Rect {
+    delta: (f64, f64),
+    cable: (f64, f64),
+}
+
+impl Rect {
+    fn clamp(&self, delta: f64, cable: f64) -> (f64, f64) {
+        (
+            delta.clamp(self.delta.0, self.delta.1),
+            cable.clamp(self.cable.0, self.cable.1),
+        )
+    }
+}
+
+/// The function along a line of the envelope, for Brent.
+struct AlongLine<'a, 'b, F> {
+    counted: &'b Counted<'a, F>,
+    /// `Some(δ)`: the line δ = const, parametrised by l; `None`: by δ at `cable`.
+    fixed_delta: Option<f64>,
+    cable: f64,
+}
+
+impl<F: EnvelopeFn> CostFunction for AlongLine<'_, '_, F> {
+    type Param = f64;
+    type Output = f64;
+    fn cost(&self, t: &f64) -> Result<f64, argmin::core::Error> {
+        let p = match self.fixed_delta {
+            Some(delta) => self.counted.at(delta, *t),
+            None => self.counted.at(*t, self.cable),
+        };
+        Ok(finite_for_search(p.value))
+    }
+}
+
+/// The function inside a rectangle, for Nelder–Mead (clamped to it).
+struct InRect<'a, 'b, F> {
+    counted: &'b Counted<'a, F>,
+    rect: Rect,
+}
+
+impl<F: EnvelopeFn> CostFunction for InRect<'_, '_, F> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        let (d, l) = self.rect.clamp(x[0], x[1]);
+        Ok(finite_for_search(self.counted.at(d, l).value))
+    }
+}
+
+/// The searches compare values; a lone `−∞` would stall them, and such a
+/// point is kept by the grid scan anyway.
+fn finite_for_search(v: f64) -> f64 {
+    if v.is_nan() { f64::MAX } else { v.max(-f64::MAX) }
+}
+
+fn linspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> + Clone {
+    (0..n).map(move |i| {
+        if i + 1 == n {
+            hi
+        } else {
+            lo + (hi - lo) * i as f64 / (n - 1) as f64
+        }
+    })
+}
+
+fn lower(a: EnvelopePoint, b: EnvelopePoint) -> EnvelopePoint {
+    if b.value < a.value || a.value.is_nan() { b } else { a }
+}
+
+/// The smallest value of `f` over the continuous envelope: grid, then the
+/// grid's local minima refined.
+pub fn minimize<F: EnvelopeFn>(
+    system: &SlungLoad,
+    envelope: &Envelope,
+    grid: GridSize,
+    f: &F,
+) -> Minimum {
+    let counted = Counted {
+        system,
+        f,
+        evaluations: Cell::new(0),
+    };
+    let best = search(&counted, envelope, grid);
+    Minimum {
+        point: best,
+        evaluations: counted.evaluations.get(),
+    }
+}
+
+/// [`minimize`], then confirmed on a grid [`CONFIRM_FACTOR`] times denser
+/// along each axis; anything lower found there is refined in turn. This is
+/// what a certificate quotes.
+pub fn minimize_certified<F: EnvelopeFn>(
+    system: &SlungLoad,
+    envelope: &Envelope,
+    grid: GridSize,
+    f: &F,
+) -> Minimum {
+    let counted = Counted {
+        system,
+        f,
+        evaluations: Cell::new(0),
+    };
+    let coarse = search(&counted, envelope, grid);
+    let dense = search(&counted, envelope, grid.denser(CONFIRM_FACTOR));
+    Minimum {
+        point: lower(coarse, dense),
+        evaluations: counted.evaluations.get(),
+    }
+}
+
+/// Grid scan plus refinement of the lowest local minima.
+fn search<F: EnvelopeFn>(counted: &Counted<F>, envelope: &Envelope, grid: GridSize) -> EnvelopePoint {
+    let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
+    let deltas: Vec<f64> =
+        linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
+    let cables: Vec<f64> = linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
+    let row = |&delta: &f64| -> Vec<f64> {
+        let flight = counted.system.flight(delta);
+        cables.iter().map(|&l| (counted.f)(&flight, l)).collect()
+    };
+    let values: Vec<Vec<f64>> = if n * m >= PARALLEL_POINTS {
+        deltas.par_iter().map(row).collect()
+    } else {
+        deltas.iter().map(row).collect()
+    };
+    counted
+        .evaluations
+        .set(counted.evaluations.get() + (n * m) as u64);
+
+    let mut minima: Vec<(usize, usize)> = Vec::new();
+    for i in 0..n {
+        for j in 0..m {
+            let v = values[i][j];
+            let is_local_min = neighbours(i, j, n, m).all(|(a, b)| v <= values[a][b]);
+            if is_local_min {
+                minima.push((i, j));
+            }
+        }
+    }
+    minima.sort_by(|a, b| values[a.0][a.1].total_cmp(&values[b.0][b.1]));
+    minima.truncate(REFINED_MINIMA);
+
+    let mut best = EnvelopePoint {
+        value: values[0][0],
+        drag_to_weight: deltas[0],
+        cable_length: cables[0],
+    };
+    for &(i, j) in &minima {
+        let at_grid = EnvelopePoint {
+            value: values[i][j],
+            drag_to_weight: deltas[i],
+            cable_length: cables[j],
+        };
+        best = lower(best, at_grid);
+        if at_grid.value == f64::NEG_INFINITY {
+            break;
+        }
+        let rect = Rect {
+            delta: (deltas[i.saturating_sub(1)], deltas[(i + 1).min(n - 1)]),
+            cable: (cables[j.saturating_sub(1)], cables[(j + 1).min(m - 1)]),
+        };
+        best = lower(best, refine(counted, rect, at_grid, i, j, n, m));
+    }
+    best
+}
+
+/// Grid neighbours of `(i, j)`, diagonals included.
+fn neighbours(i: usize, j: usize, n: usize, m: usize) -> impl Iterator<Item = (usize, usize)> {
+    (i.saturating_sub(1)..=(i + 1).min(n - 1))
+        .flat_map(move |a| (j.saturating_sub(1)..=(j + 1).min(m - 1)).map(move |b| (a, b)))
+        .filter(move |&p| p != (i, j))
+}
+
+/// Refines a grid minimum at index `(i, j)` within the cells around it:
+/// Brent along each envelope edge it lies on, then Nelder–Mead from the
+/// best point so far.
+fn refine<F: EnvelopeFn>(
+    counted: &Counted<F>,
+    rect: Rect,
+    start: EnvelopePoint,
+    i: usize,
+    j: usize,
+    n: usize,
+    m: usize,
+) -> EnvelopePoint {
+    let mut best = start;
+    let edge_deltas = [(i == 0, rect.delta.0), (i == n - 1, rect.delta.1)];
+    for (on_edge, delta) in edge_deltas {
+        if on_edge {
+            let line = AlongLine {
+                counted,
+                fixed_delta: Some(delta),
+                cable: 0.0,
+            };
+            if let Some(l) = brent_min(line, rect.cable) {
+                best = lower(best, counted.at(delta, l));
+            }
+        }
+    }
+    let edge_cables = [(j == 0, rect.cable.0), (j == m - 1, rect.cable.1)];
+    for (on_edge, cable) in edge_cables {
+        if on_edge {
+            let line = AlongLine {
+                counted,
+                fixed_delta: None,
+                cable,
+            };
+            if let Some(d) = brent_min(line, rect.delta) {
+                best = lower(best, counted.at(d, cable));
+            }
+        }
+    }
+    let interior = i > 0 && i < n - 1 || j > 0 && j < m - 1;
+    if interior {
+        best = lower(best, nelder_mead(counted, rect, best));
+    }
+    best
+}
+
+fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64)) -> Option<f64> {
+    if hi <= lo {
+        return None;
+    }
+    let scale = lo.abs().max(hi.abs());
+    let solver = BrentOpt::new(lo, hi).set_tolerance(POSITION_TOLERANCE, POSITION_TOLERANCE * scale);
+    let result = Executor::new(line, solver)
+        .configure(|state| state.max_iters(100))
+        .run()
+        .ok()?;
+    result.state.best_param
+}
+
+fn nelder_mead<F: EnvelopeFn>(counted: &Counted<F>, rect: Rect, from: EnvelopePoint) -> EnvelopePoint {
+    let (x0, y0) = (from.drag_to_weight, from.cable_length);
+    let dx = 0.25 * (rect.delta.1 - rect.delta.0);
+    let dy = 0.25 * (rect.cable.1 - rect.cable.0);
+    // Step into the rectangle so that the simplex is not flat against an edge.
+    let sx = if x0 + dx <= rect.delta.1 { dx } else { -dx };
+    let sy = if y0 + dy <= rect.cable.1 { dy } else { -dy };
+    let simplex = vec![vec![x0, y0], vec![x0 + sx, y0], vec![x0, y0 + sy]];
+    let Ok(solver) = NelderMead::new(simplex).with_sd_tolerance(1e-15 * (1.0 + from.value.abs()))
+    else {
+        return from;
+    };
+    let problem = InRect { counted, rect };
+    match Executor::new(problem, solver)
+        .configure(|state| state.max_iters(200))
+        .run()
+    {
+        Ok(result) => match result.state.best_param {
+            Some(x) => {
+                let (d, l) = rect.clamp(x[0], x[1]);
+                counted.at(d, l)
+            }
+            None => from,
+        },
+        Err(_) => from,
+    }
+}

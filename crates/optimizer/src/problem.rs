@@ -1,0 +1,583 @@
+//! The sizing problem as a problem file states it (FORMATS.md, "Problem
+//! file"; DESIGN §3): the slung system, the flight envelope every design
+//! must survive, the bounds on the wheel, the margins required of each mode
+//! and how many Pareto points to report.
+//!
+//! Reading validates everything once, so that the solver can trust what it
+//! is given: unknown, missing and mistyped keys, non-finite numbers, empty
+//! or reversed ranges and physically impossible values are
+//! [`ProblemError`]s that name the dotted key path (or, for bad TOML, the
+//! line and column), and a value out of range says what is allowed.
+//! An integer is accepted wherever a number is expected (`weight = 10000`).
+
+use std::path::Path;
+
+use model::{Aero, Load, SlungLoad, Units, WheelShape};
+use toml::{Table, Value};
+
+use crate::error::ProblemError;
+
+/// A closed interval `[lo, hi]` with `lo <= hi`. `lo == hi` is allowed and
+/// fixes the quantity: a single flight condition or cable length, a single
+/// wheel radius or weight fraction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Lower end, included.
+    pub lo: f64,
+    /// Upper end, included.
+    pub hi: f64,
+}
+
+/// The flight conditions every design must be stable in: the whole
+/// rectangle `drag_to_weight × cable_length`, not only grid points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Envelope {
+    /// δ = D/W flown, `0 < lo`.
+    pub drag_to_weight: Range,
+    /// Cable lengths `l`, `0 < lo`.
+    pub cable_length: Range,
+}
+
+/// What the wheel may be.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelBounds {
+    /// Disk or ring.
+    pub shape: WheelShape,
+    /// Radius `r`, `0 < lo` and `hi` at most [`Load::max_wheel_radius`].
+    pub radius: Range,
+    /// `w = W1/W`, `0 <= lo` and `hi < 1`.
+    pub weight_fraction: Range,
+    /// Largest rim speed `ω1 r` (rim stress), `> 0`.
+    pub max_tip_speed: f64,
+}
+
+/// The margin each mode must keep everywhere in the envelope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Requirements {
+    /// Lateral quartic, seed Eq. (4).
+    pub lateral: MarginRequirement,
+    /// Longitudinal quartic, seed Eq. (3).
+    pub longitudinal: MarginRequirement,
+}
+
+/// A required stability margin (DESIGN §2); the file writes it as an inline
+/// table with exactly one key, e.g. `{ hurwitz = 0.01 }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MarginRequirement {
+    /// `η = Δ3/(a1 a2 a3) >= value`, in `[0, 1)`: η is below 1 for every
+    /// stable quartic, and a negative floor would admit unstable designs.
+    Hurwitz(f64),
+    /// Every root has `Re λ <= −value`, value in 1/s, `>= 0`.
+    DecayRate(f64),
+    /// Every complex pair has damping ratio `ζ >= value`, in `[0, 1)`: a
+    /// complex pair always has `ζ < 1`.
+    Damping(f64),
+}
+
+/// How the Pareto front is reported.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FrontSettings {
+    /// Number of Pareto points, in `[2, 10000]`.
+    pub points: usize,
+}
+
+impl Default for FrontSettings {
+    fn default() -> Self {
+        FrontSettings { points: 30 }
+    }
+}
+
+/// A validated problem file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Human-readable name, copied into the reports.
+    pub name: String,
+    /// Units, box and aerodynamics.
+    pub system: SlungLoad,
+    /// Flight conditions to survive.
+    pub envelope: Envelope,
+    /// Bounds on the design variables.
+    pub wheel: WheelBounds,
+    /// Required margins.
+    pub stability: Requirements,
+    /// Reporting of the front.
+    pub front: FrontSettings,
+}
+
+const TOP_KEYS: &[&str] = &[
+    "name",
+    "units",
+    "load",
+    "aero",
+    "envelope",
+    "wheel",
+    "stability",
+    "front",
+];
+const LOAD_KEYS: &[&str] = &["length", "width", "height", "weight", "gyration"];
+const AERO_KEYS: &[&str] = &[
+    "reference_area",
+    "reference_length",
+    "cd",
+    "cl_alpha",
+    "cm_alpha",
+    "cy_beta",
+    "cn_beta",
+    "air_density",
+];
+const ENVELOPE_KEYS: &[&str] = &["drag_to_weight", "cable_length"];
+const WHEEL_KEYS: &[&str] = &["shape", "radius", "weight_fraction", "max_tip_speed"];
+const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal"];
+const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "damping"];
+const FRONT_KEYS: &[&str] = &["points"];
+
+/// Each Pareto point is a full energy minimisation; more than this is a
+/// typo, not a request.
+const MAX_FRONT_POINTS: i64 = 10_000;
+/// A front needs its two ends.
+const MIN_FRONT_POINTS: i64 = 2;
+
+impl Problem {
+    /// Reads and validates a problem file's text.
+    ///
+    /// ```
+    /// use optimizer::problem::{MarginRequirement, Problem};
+    /// let text = include_str!("../../../problems/container-8x8x20.toml");
+    /// let problem = Problem::from_toml_str(text).unwrap();
+    /// assert_eq!(problem.system.load.weight, 10_000.0);
+    /// assert_eq!(problem.stability.lateral, MarginRequirement::Hurwitz(0.01));
+    ///
+    /// let typo = text.replace("max_tip_speed", "max_tip_sped");
+    /// let error = Problem::from_toml_str(&typo).unwrap_err();
+    /// assert!(error.to_string().starts_with("wheel.max_tip_sped: unknown key"));
+    /// ```
+    pub fn from_toml_str(text: &str) -> Result<Problem, ProblemError> {
+        let table: Table = text.parse().map_err(|error| syntax_error(text, &error))?;
+        let root = Section::new(String::new(), &table, TOP_KEYS)?;
+        let name = root.required("name")?.string()?.to_owned();
+        let units = root
+            .required("units")?
+            .one_of(&[Units::Imperial, Units::Si], Units::name)?;
+        let load = read_load(&root.section("load", LOAD_KEYS)?)?;
+        let aero = read_aero(&root.section("aero", AERO_KEYS)?)?;
+        let envelope = read_envelope(&root.section("envelope", ENVELOPE_KEYS)?)?;
+        let wheel = read_wheel(&root.section("wheel", WHEEL_KEYS)?, &load, units)?;
+        let stability = read_stability(&root.section("stability", STABILITY_KEYS)?)?;
+        let front = match root.optional("front") {
+            Some(front) => read_front(&front.section(FRONT_KEYS)?)?,
+            None => FrontSettings::default(),
+        };
+        Ok(Problem {
+            name,
+            system: SlungLoad { units, load, aero },
+            envelope,
+            wheel,
+            stability,
+            front,
+        })
+    }
+
+    /// Reads and validates a problem file; a read error names the file.
+    pub fn from_file(path: &Path) -> Result<Problem, ProblemError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ProblemError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        Problem::from_toml_str(&text)
+    }
+}
+
+fn read_load(load: &Section) -> Result<Load, ProblemError> {
+    let gyration = match load.optional("gyration") {
+        Some(field) => {
+            let [kx, ky, kz] = field.elements("[kx, ky, kz]")?;
+            Some([kx.positive()?, ky.positive()?, kz.positive()?])
+        }
+        None => None,
+    };
+    Ok(Load {
+        length: load.required("length")?.positive()?,
+        width: load.required("width")?.positive()?,
+        height: load.required("height")?.positive()?,
+        weight: load.required("weight")?.positive()?,
+        gyration,
+    })
+}
+
+fn read_aero(aero: &Section) -> Result<Aero, ProblemError> {
+    Ok(Aero {
+        reference_area: aero.required("reference_area")?.positive()?,
+        reference_length: aero.required("reference_length")?.positive()?,
+        cd: aero.required("cd")?.positive()?,
+        cl_alpha: aero.required("cl_alpha")?.number()?,
+        cm_alpha: aero.required("cm_alpha")?.number()?,
+        cy_beta: aero.required("cy_beta")?.number()?,
+        cn_beta: aero.required("cn_beta")?.number()?,
+        air_density: aero.required("air_density")?.positive()?,
+    })
+}
+
+fn read_envelope(envelope: &Section) -> Result<Envelope, ProblemError> {
+    Ok(Envelope {
+        drag_to_weight: envelope.required("drag_to_weight")?.positive_range()?,
+        cable_length: envelope.required("cable_length")?.positive_range()?,
+    })
+}
+
+fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds, ProblemError> {
+    let shape = wheel
+        .required("shape")?
+        .one_of(&[WheelShape::Disk, WheelShape::Ring], WheelShape::name)?;
+
+    let radius_field = wheel.required("radius")?;
+    let radius = radius_field.positive_range()?;
+    let max_radius = load.max_wheel_radius();
+    if radius.hi > max_radius {
+        let unit = units.length();
+        return Err(radius_field.error(format!(
+            "{} {unit} does not fit in the box: at most {max_radius} {unit} \
+             (half the smaller of length and height, since the wheel spins about the y axis)",
+            radius.hi
+        )));
+    }
+
+    let fraction_field = wheel.required("weight_fraction")?;
+    let weight_fraction = fraction_field.range()?;
+    let allowed = "expected 0 <= low <= high < 1";
+    if weight_fraction.lo < 0.0 {
+        return Err(fraction_field.error(format!(
+            "low end {} is out of range; {allowed}",
+            weight_fraction.lo
+        )));
+    }
+    if weight_fraction.hi >= 1.0 {
+        return Err(fraction_field.error(format!(
+            "high end {} is out of range; {allowed} (the wheel is part of the slung weight)",
+            weight_fraction.hi
+        )));
+    }
+
+    Ok(WheelBounds {
+        shape,
+        radius,
+        weight_fraction,
+        max_tip_speed: wheel.required("max_tip_speed")?.positive()?,
+    })
+}
+
+fn read_stability(stability: &Section) -> Result<Requirements, ProblemError> {
+    Ok(Requirements {
+        lateral: read_margin(stability.required("lateral")?)?,
+        longitudinal: read_margin(stability.required("longitudinal")?)?,
+    })
+}
+
+fn read_margin(field: Field) -> Result<MarginRequirement, ProblemError> {
+    let Value::Table(table) = field.value else {
+        return Err(field.wrong_type("a table such as { hurwitz = 0.01 }"));
+    };
+    let margin = Section::new(field.path.clone(), table, MARGIN_KINDS)?;
+    let below_one = |x: f64| (0.0..1.0).contains(&x);
+    match (
+        margin.optional("hurwitz"),
+        margin.optional("decay_rate"),
+        margin.optional("damping"),
+    ) {
+        (Some(eta), None, None) => Ok(MarginRequirement::Hurwitz(eta.number_where(
+            "a number in [0, 1) (eta is below 1 for every stable quartic)",
+            below_one,
+        )?)),
+        (None, Some(sigma), None) => Ok(MarginRequirement::DecayRate(
+            sigma.number_where("a number >= 0 (1/s)", |x| x >= 0.0)?,
+        )),
+        (None, None, Some(zeta)) => Ok(MarginRequirement::Damping(zeta.number_where(
+            "a number in [0, 1) (a complex pair has a damping ratio below 1)",
+            below_one,
+        )?)),
+        _ => {
+            // Section::new has made sure every key present is a kind.
+            let given: Vec<&str> = table.keys().map(String::as_str).collect();
+            let found = if given.is_empty() {
+                "none".to_owned()
+            } else {
+                given.join(" and ")
+            };
+            Err(field.error(format!(
+                "expected exactly one of {}, found {found}",
+                MARGIN_KINDS.join(", ")
+            )))
+        }
+    }
+}
+
+fn read_front(front: &Section) -> Result<FrontSettings, ProblemError> {
+    let points = match front.optional("points") {
+        Some(field) => {
+            let points = field.integer()?;
+            if !(MIN_FRONT_POINTS..=MAX_FRONT_POINTS).contains(&points) {
+                return Err(field.error(format!(
+                    "{points} is out of range; expected an integer in [{MIN_FRONT_POINTS}, {MAX_FRONT_POINTS}]"
+                )));
+            }
+            usize::try_from(points).expect("a point count in range fits in usize")
+        }
+        None => FrontSettings::default().points,
+    };
+    Ok(FrontSettings { points })
+}
+
+/// A TOML parse error at its 1-based line and column.
+fn syntax_error(text: &str, error: &toml::de::Error) -> ProblemError {
+    // Without a span the parser ran out of input.
+    let mut offset = error
+        .span()
+        .map_or(text.len(), |span| span.start)
+        .min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line_start = before.rfind('\n').map_or(0, |newline| newline + 1);
+    ProblemError::Syntax {
+        line: before.matches('\n').count() + 1,
+        column: before[line_start..].chars().count() + 1,
+        message: error.message().to_owned(),
+    }
+}
+
+fn field_error(path: String, why: impl Into<String>) -> ProblemError {
+    ProblemError::Field {
+        path,
+        why: why.into(),
+    }
+}
+
+fn child_path(parent: &str, key: &str) -> String {
+    if parent.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{parent}.{key}")
+    }
+}
+
+/// A table being read, with its path and the keys it may hold.
+struct Section<'a> {
+    path: String,
+    table: &'a Table,
+    keys: &'static [&'static str],
+}
+
+impl<'a> Section<'a> {
+    /// Rejects unknown keys first, so that a misspelt key is reported as
+    /// such and not as the missing key it was meant to be.
+    fn new(
+        path: String,
+        table: &'a Table,
+        keys: &'static [&'static str],
+    ) -> Result<Self, ProblemError> {
+        if let Some(unknown) = table.keys().find(|key| !keys.contains(&key.as_str())) {
+            return Err(field_error(
+                child_path(&path, unknown),
+                format!("unknown key; expected one of {}", keys.join(", ")),
+            ));
+        }
+        Ok(Section { path, table, keys })
+    }
+
+    fn optional(&self, key: &str) -> Option<Field<'a>> {
+        assert!(
+            self.keys.contains(&key),
+            "`{key}` is not a declared key of `{}`",
+            self.path
+        );
+        self.table.get(key).map(|value| Field {
+            path: child_path(&self.path, key),
+            value,
+        })
+    }
+
+    fn required(&self, key: &str) -> Result<Field<'a>, ProblemError> {
+        self.optional(key)
+            .ok_or_else(|| field_error(child_path(&self.path, key), "missing"))
+    }
+
+    fn section(
+        &self,
+        key: &str,
+        keys: &'static [&'static str],
+    ) -> Result<Section<'a>, ProblemError> {
+        self.required(key)?.section(keys)
+    }
+}
+
+/// One value with its path.
+struct Field<'a> {
+    path: String,
+    value: &'a Value,
+}
+
+impl<'a> Field<'a> {
+    fn error(&self, why: impl Into<String>) -> ProblemError {
+        field_error(self.path.clone(), why)
+    }
+
+    fn wrong_type(&self, expected: &str) -> ProblemError {
+        self.error(format!(
+            "expected {expected}, found {}",
+            describe(self.value)
+        ))
+    }
+
+    fn section(self, keys: &'static [&'static str]) -> Result<Section<'a>, ProblemError> {
+        match self.value {
+            Value::Table(table) => Section::new(self.path, table, keys),
+            _ => Err(self.wrong_type("a table")),
+        }
+    }
+
+    fn string(&self) -> Result<&'a str, ProblemError> {
+        match self.value {
+            Value::String(text) => Ok(text),
+            _ => Err(self.wrong_type("a string")),
+        }
+    }
+
+    /// One of a fixed set of names, each given by `name`.
+    fn one_of<T: Copy>(
+        &self,
+        options: &[T],
+        name: fn(T) -> &'static str,
+    ) -> Result<T, ProblemError> {
+        let text = self.string()?;
+        options
+            .iter()
+            .copied()
+            .find(|&option| name(option) == text)
+            .ok_or_else(|| {
+                let names: Vec<String> = options
+                    .iter()
+                    .map(|&option| format!("\"{}\"", name(option)))
+                    .collect();
+                self.error(format!(
+                    "unknown value \"{text}\"; expected one of {}",
+                    names.join(", ")
+                ))
+            })
+    }
+
+    fn integer(&self) -> Result<i64, ProblemError> {
+        match self.value {
+            Value::Integer(integer) => Ok(*integer),
+            _ => Err(self.wrong_type("an integer")),
+        }
+    }
+
+    /// A finite number; an integer counts, as users write `weight = 10000`.
+    fn number(&self) -> Result<f64, ProblemError> {
+        let number = match self.value {
+            Value::Float(float) => *float,
+            Value::Integer(integer) => *integer as f64,
+            _ => return Err(self.wrong_type("a number")),
+        };
+        if number.is_finite() {
+            Ok(number)
+        } else {
+            Err(self.error(format!(
+                "expected a finite number, found {}",
+                toml_spelling(number)
+            )))
+        }
+    }
+
+    /// A finite number for which `allowed` holds; `description` says which
+    /// numbers those are.
+    fn number_where(
+        &self,
+        description: &str,
+        allowed: impl FnOnce(f64) -> bool,
+    ) -> Result<f64, ProblemError> {
+        let number = self.number()?;
+        if allowed(number) {
+            Ok(number)
+        } else {
+            Err(self.error(format!("{number} is out of range; expected {description}")))
+        }
+    }
+
+    fn positive(&self) -> Result<f64, ProblemError> {
+        self.number_where("a number > 0", |x| x > 0.0)
+    }
+
+    /// The elements of an array of exactly `N` values; `shape` names them
+    /// for the message, e.g. `[low, high]`.
+    fn elements<const N: usize>(&self, shape: &str) -> Result<[Field<'a>; N], ProblemError> {
+        let expected = format!("an array of {N} numbers {shape}");
+        let Value::Array(array) = self.value else {
+            return Err(self.wrong_type(&expected));
+        };
+        if array.len() != N {
+            let found = match array.len() {
+                0 => "an empty array".to_owned(),
+                1 => "an array of 1 element".to_owned(),
+                many => format!("an array of {many} elements"),
+            };
+            return Err(self.error(format!("expected {expected}, found {found}")));
+        }
+        Ok(std::array::from_fn(|index| Field {
+            path: format!("{}[{index}]", self.path),
+            value: &array[index],
+        }))
+    }
+
+    /// `[lo, hi]` with `lo <= hi`.
+    fn range(&self) -> Result<Range, ProblemError> {
+        let [lo, hi] = self.elements("[low, high]")?;
+        let range = Range {
+            lo: lo.number()?,
+            hi: hi.number()?,
+        };
+        if range.lo > range.hi {
+            return Err(self.error(format!(
+                "range is reversed ({} > {}); expected [low, high] with low <= high",
+                range.lo, range.hi
+            )));
+        }
+        Ok(range)
+    }
+
+    /// `[lo, hi]` with `0 < lo <= hi`.
+    fn positive_range(&self) -> Result<Range, ProblemError> {
+        let range = self.range()?;
+        if range.lo <= 0.0 {
+            return Err(self.error(format!(
+                "low end {} is out of range; expected 0 < low <= high",
+                range.lo
+            )));
+        }
+        Ok(range)
+    }
+}
+
+/// What a value is, with its article, for "expected …, found …".
+fn describe(value: &Value) -> &'static str {
+    match value {
+        Value::String(_) => "a string",
+        Value::Integer(_) => "an integer",
+        Value::Float(_) => "a float",
+        Value::Boolean(_) => "a boolean",
+        Value::Datetime(_) => "a date-time",
+        Value::Array(_) => "an array",
+        Value::Table(_) => "a table",
+    }
+}
+
+/// A non-finite number as the user wrote it in TOML.
+fn toml_spelling(number: f64) -> &'static str {
+    if number.is_nan() {
+        "nan"
+    } else if number > 0.0 {
+        "inf"
+    } else {
+        "-inf"
+    }
+}

@@ -1,0 +1,609 @@
+//! Reading problem files (FORMATS.md, "Problem file"): the shipped examples
+//! parse to the values they state, and each kind of bad input is an error
+//! that says where it is and, for a value out of range, what is allowed.
+//! Bad inputs are the imperial example with one edit.
+
+use std::path::{Path, PathBuf};
+
+use model::{Aero, Load, Units, WheelShape};
+use optimizer::error::ProblemError;
+use optimizer::problem::{MarginRequirement, Problem, Range};
+
+const IMPERIAL: &str = include_str!("../../../problems/container-8x8x20.toml");
+const SI: &str = include_str!("../../../problems/container-si.toml");
+
+const METRES_PER_FOOT: f64 = 0.3048;
+const NEWTONS_PER_POUND: f64 = 4.448_221_615_260_5;
+
+/// `base` with `from` replaced by `to`. `from` must occur exactly once, so
+/// that a change to the example cannot silently turn a test into a no-op.
+fn edit(base: &str, from: &str, to: &str) -> String {
+    assert_eq!(base.matches(from).count(), 1, "`{from}` must occur once");
+    base.replacen(from, to, 1)
+}
+
+/// The imperial example with one edit.
+fn edited(from: &str, to: &str) -> String {
+    edit(IMPERIAL, from, to)
+}
+
+/// The imperial example without the line that starts with `prefix`.
+fn without_line(prefix: &str) -> String {
+    let line = IMPERIAL
+        .lines()
+        .find(|line| line.starts_with(prefix))
+        .unwrap_or_else(|| panic!("no line starts with `{prefix}`"));
+    edited(&format!("{line}\n"), "")
+}
+
+fn parsed(text: &str) -> Problem {
+    Problem::from_toml_str(text).unwrap_or_else(|error| panic!("{error}"))
+}
+
+/// Asserts that `text` is rejected for the value at `expected_path`, with a
+/// reason containing `phrase`.
+fn assert_field_error(text: &str, expected_path: &str, phrase: &str) {
+    match Problem::from_toml_str(text) {
+        Err(ProblemError::Field { path, why }) => {
+            assert_eq!(path, expected_path, "reason: {why}");
+            assert!(why.contains(phrase), "`{why}` lacks `{phrase}`");
+        }
+        other => panic!("expected an error at {expected_path}, got {other:?}"),
+    }
+}
+
+/// Asserts the whole message, path included, as a user reads it.
+fn assert_message(text: &str, message: &str) {
+    let error = Problem::from_toml_str(text).expect_err("the edit must be rejected");
+    assert_eq!(error.to_string(), message);
+}
+
+fn assert_relatively_close(actual: f64, expected: f64, what: &str) {
+    let relative = ((actual - expected) / expected).abs();
+    assert!(relative < 1e-6, "{what}: {actual} vs {expected}");
+}
+
+#[test]
+fn imperial_example_has_the_stated_values() {
+    let problem = parsed(IMPERIAL);
+    assert_eq!(problem.name, "8x8x20 ft container, single-point suspension");
+    assert_eq!(problem.system.units, Units::Imperial);
+    assert_eq!(
+        problem.system.load,
+        Load {
+            length: 20.0,
+            width: 8.0,
+            height: 8.0,
+            weight: 10000.0,
+            gyration: None,
+        }
+    );
+    assert_eq!(
+        problem.system.aero,
+        Aero {
+            reference_area: 64.0,
+            reference_length: 20.0,
+            cd: 0.8,
+            cl_alpha: 0.5,
+            cm_alpha: -1.0,
+            cy_beta: -1.5,
+            cn_beta: 0.3,
+            air_density: 0.002377,
+        }
+    );
+    assert_eq!(
+        problem.envelope.drag_to_weight,
+        Range { lo: 0.03, hi: 0.10 }
+    );
+    assert_eq!(
+        problem.envelope.cable_length,
+        Range {
+            lo: 60.0,
+            hi: 150.0
+        }
+    );
+    assert_eq!(problem.wheel.shape, WheelShape::Disk);
+    assert_eq!(problem.wheel.radius, Range { lo: 0.3, hi: 3.5 });
+    assert_eq!(problem.wheel.weight_fraction, Range { lo: 0.002, hi: 0.2 });
+    assert_eq!(problem.wheel.max_tip_speed, 600.0);
+    assert_eq!(problem.stability.lateral, MarginRequirement::Hurwitz(0.01));
+    assert_eq!(
+        problem.stability.longitudinal,
+        MarginRequirement::Hurwitz(0.0)
+    );
+    assert_eq!(problem.front.points, 30);
+}
+
+#[test]
+fn si_example_is_the_imperial_example_converted() {
+    let imperial = parsed(IMPERIAL);
+    let si = parsed(SI);
+    assert!(si.name.contains("SI"), "{}", si.name);
+    assert_eq!(si.system.units, Units::Si);
+
+    let feet = |imperial: f64, si: f64, what: &str| {
+        assert_relatively_close(si, imperial * METRES_PER_FOOT, what);
+    };
+    let (load_ft, load_m) = (imperial.system.load, si.system.load);
+    feet(load_ft.length, load_m.length, "length");
+    feet(load_ft.width, load_m.width, "width");
+    feet(load_ft.height, load_m.height, "height");
+    assert_relatively_close(load_m.weight, load_ft.weight * NEWTONS_PER_POUND, "weight");
+    assert_eq!(load_m.gyration, None);
+
+    let (aero_ft, aero_m) = (imperial.system.aero, si.system.aero);
+    assert_relatively_close(
+        aero_m.reference_area,
+        aero_ft.reference_area * METRES_PER_FOOT * METRES_PER_FOOT,
+        "reference_area",
+    );
+    feet(
+        aero_ft.reference_length,
+        aero_m.reference_length,
+        "reference_length",
+    );
+    // Both files use their system's sea-level standard, which differ in
+    // the fifth digit.
+    assert_eq!(aero_m.air_density, 1.225);
+    let dimensionless = |aero: Aero| {
+        [
+            aero.cd,
+            aero.cl_alpha,
+            aero.cm_alpha,
+            aero.cy_beta,
+            aero.cn_beta,
+        ]
+    };
+    assert_eq!(dimensionless(aero_m), dimensionless(aero_ft));
+
+    let ranges_in_feet = [
+        (imperial.envelope.cable_length, si.envelope.cable_length),
+        (imperial.wheel.radius, si.wheel.radius),
+    ];
+    for (range_ft, range_m) in ranges_in_feet {
+        feet(range_ft.lo, range_m.lo, "low end");
+        feet(range_ft.hi, range_m.hi, "high end");
+    }
+    feet(
+        imperial.wheel.max_tip_speed,
+        si.wheel.max_tip_speed,
+        "max_tip_speed",
+    );
+
+    assert_eq!(si.envelope.drag_to_weight, imperial.envelope.drag_to_weight);
+    assert_eq!(si.wheel.shape, imperial.wheel.shape);
+    assert_eq!(si.wheel.weight_fraction, imperial.wheel.weight_fraction);
+    assert_eq!(si.stability, imperial.stability);
+    assert_eq!(si.front, imperial.front);
+}
+
+#[test]
+fn from_file_reads_the_shipped_example() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../problems/container-8x8x20.toml");
+    let problem = Problem::from_file(&path).unwrap_or_else(|error| panic!("{error}"));
+    assert_eq!(problem, parsed(IMPERIAL));
+}
+
+#[test]
+fn integer_where_a_number_is_expected_is_accepted() {
+    let problem = parsed(&edited("weight = 10000.0", "weight = 10000"));
+    assert_eq!(problem.system.load.weight, 10000.0);
+}
+
+#[test]
+fn gyration_when_given_is_read() {
+    let problem = parsed(&edited("# gyration = ", "gyration = "));
+    assert_eq!(problem.system.load.gyration, Some([3.27, 6.22, 6.22]));
+}
+
+#[test]
+fn front_points_default_to_30() {
+    let without_table = IMPERIAL.split("[front]").next().unwrap();
+    assert_eq!(parsed(without_table).front.points, 30);
+    assert_eq!(parsed(&without_line("points = ")).front.points, 30);
+}
+
+#[test]
+fn every_margin_kind_is_read() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { decay_rate = 0.05 }",
+    );
+    let text = edit(
+        &text,
+        "longitudinal = { hurwitz = 0.0 }",
+        "longitudinal = { damping = 0.1 }",
+    );
+    let problem = parsed(&text);
+    assert_eq!(
+        problem.stability.lateral,
+        MarginRequirement::DecayRate(0.05)
+    );
+    assert_eq!(
+        problem.stability.longitudinal,
+        MarginRequirement::Damping(0.1)
+    );
+}
+
+#[test]
+fn syntax_error_gives_line_and_column() {
+    let text = edited("cd = 0.8\n", "cd = = 0.8\n");
+    let line = text
+        .lines()
+        .position(|line| line.starts_with("cd = "))
+        .unwrap()
+        + 1;
+    let error = Problem::from_toml_str(&text).expect_err("a doubled `=`");
+    match &error {
+        ProblemError::Syntax {
+            line: at_line,
+            column,
+            ..
+        } => {
+            // The second `=` of `cd = = 0.8` is in column 6.
+            assert_eq!((*at_line, *column), (line, 6));
+        }
+        other => panic!("expected a syntax error, got {other:?}"),
+    }
+    assert!(
+        error
+            .to_string()
+            .starts_with(&format!("line {line}, column 6: "))
+    );
+}
+
+#[test]
+fn unreadable_file_is_named() {
+    let path = PathBuf::from("no/such/problem.toml");
+    let error = Problem::from_file(&path).expect_err("the file does not exist");
+    assert!(matches!(error, ProblemError::Io { .. }), "{error:?}");
+    assert!(
+        error
+            .to_string()
+            .starts_with("cannot read no/such/problem.toml: "),
+        "{error}"
+    );
+}
+
+#[test]
+fn unknown_top_level_key() {
+    let text = edited("units = ", "colour = \"red\"\nunits = ");
+    assert_message(
+        &text,
+        "colour: unknown key; expected one of name, units, load, aero, envelope, wheel, stability, front",
+    );
+}
+
+#[test]
+fn unknown_nested_key() {
+    let text = edited("radius = [", "radious = [");
+    assert_message(
+        &text,
+        "wheel.radious: unknown key; expected one of shape, radius, weight_fraction, max_tip_speed",
+    );
+}
+
+#[test]
+fn missing_top_level_key() {
+    assert_message(&without_line("units = "), "units: missing");
+}
+
+#[test]
+fn missing_nested_key() {
+    assert_message(&without_line("weight = "), "load.weight: missing");
+}
+
+#[test]
+fn wrong_type() {
+    let text = edited("weight = 10000.0", "weight = \"10000\"");
+    assert_message(&text, "load.weight: expected a number, found a string");
+}
+
+#[test]
+fn nan_is_rejected() {
+    let text = edited("cd = 0.8", "cd = nan");
+    assert_message(&text, "aero.cd: expected a finite number, found nan");
+}
+
+#[test]
+fn inf_is_rejected() {
+    let text = edited("weight = 10000.0", "weight = inf");
+    assert_field_error(&text, "load.weight", "expected a finite number, found inf");
+}
+
+#[test]
+fn non_finite_range_end_names_the_element() {
+    let text = edited(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [60.0, -inf]",
+    );
+    assert_field_error(&text, "envelope.cable_length[1]", "found -inf");
+}
+
+#[test]
+fn range_element_of_wrong_type_names_the_element() {
+    let text = edited(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [\"60\", 150.0]",
+    );
+    assert_field_error(
+        &text,
+        "envelope.cable_length[0]",
+        "expected a number, found a string",
+    );
+}
+
+#[test]
+fn range_that_is_not_an_array() {
+    let text = edited("cable_length = [60.0, 150.0]", "cable_length = 60.0");
+    assert_field_error(
+        &text,
+        "envelope.cable_length",
+        "expected an array of 2 numbers [low, high], found a float",
+    );
+}
+
+#[test]
+fn empty_range() {
+    let text = edited("cable_length = [60.0, 150.0]", "cable_length = []");
+    assert_field_error(&text, "envelope.cable_length", "found an empty array");
+}
+
+#[test]
+fn one_element_range() {
+    let text = edited("cable_length = [60.0, 150.0]", "cable_length = [60.0]");
+    assert_message(
+        &text,
+        "envelope.cable_length: expected an array of 2 numbers [low, high], found an array of 1 element",
+    );
+}
+
+#[test]
+fn reversed_range() {
+    let text = edited(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [150.0, 60.0]",
+    );
+    assert_message(
+        &text,
+        "envelope.cable_length: range is reversed (150 > 60); expected [low, high] with low <= high",
+    );
+}
+
+#[test]
+fn negative_weight() {
+    let text = edited("weight = 10000.0", "weight = -10000.0");
+    assert_message(
+        &text,
+        "load.weight: -10000 is out of range; expected a number > 0",
+    );
+}
+
+#[test]
+fn zero_drag_to_weight() {
+    let text = edited(
+        "drag_to_weight = [0.03, 0.10]",
+        "drag_to_weight = [0.0, 0.10]",
+    );
+    assert_message(
+        &text,
+        "envelope.drag_to_weight: low end 0 is out of range; expected 0 < low <= high",
+    );
+}
+
+#[test]
+fn negative_drag_to_weight() {
+    let text = edited(
+        "drag_to_weight = [0.03, 0.10]",
+        "drag_to_weight = [-0.03, 0.10]",
+    );
+    assert_field_error(
+        &text,
+        "envelope.drag_to_weight",
+        "low end -0.03 is out of range",
+    );
+}
+
+#[test]
+fn radius_that_does_not_fit_in_the_box() {
+    let text = edited("radius = [0.3, 3.5]", "radius = [0.3, 5.0]");
+    assert_message(
+        &text,
+        "wheel.radius: 5 ft does not fit in the box: at most 4 ft \
+         (half the smaller of length and height, since the wheel spins about the y axis)",
+    );
+}
+
+#[test]
+fn radius_that_does_not_fit_is_told_in_the_problem_units() {
+    let text = edit(SI, "radius = [0.09144, 1.0668]", "radius = [0.09144, 1.3]");
+    assert_field_error(
+        &text,
+        "wheel.radius",
+        "1.3 m does not fit in the box: at most 1.2192 m",
+    );
+}
+
+#[test]
+fn weight_fraction_of_one_or_more() {
+    let text = edited(
+        "weight_fraction = [0.002, 0.2]",
+        "weight_fraction = [0.002, 1.0]",
+    );
+    assert_field_error(
+        &text,
+        "wheel.weight_fraction",
+        "high end 1 is out of range; expected 0 <= low <= high < 1",
+    );
+}
+
+#[test]
+fn negative_weight_fraction() {
+    let text = edited(
+        "weight_fraction = [0.002, 0.2]",
+        "weight_fraction = [-0.1, 0.2]",
+    );
+    assert_message(
+        &text,
+        "wheel.weight_fraction: low end -0.1 is out of range; expected 0 <= low <= high < 1",
+    );
+}
+
+#[test]
+fn unknown_units() {
+    let text = edited("units = \"imperial\"", "units = \"metric\"");
+    assert_message(
+        &text,
+        "units: unknown value \"metric\"; expected one of \"imperial\", \"si\"",
+    );
+}
+
+#[test]
+fn unknown_wheel_shape() {
+    let text = edited("shape = \"disk\"", "shape = \"cube\"");
+    assert_field_error(
+        &text,
+        "wheel.shape",
+        "unknown value \"cube\"; expected one of \"disk\", \"ring\"",
+    );
+}
+
+#[test]
+fn margin_with_no_kind() {
+    let text = edited("lateral = { hurwitz = 0.01 }", "lateral = {}");
+    assert_message(
+        &text,
+        "stability.lateral: expected exactly one of hurwitz, decay_rate, damping, found none",
+    );
+}
+
+#[test]
+fn margin_with_two_kinds() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { hurwitz = 0.01, damping = 0.1 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.lateral",
+        "expected exactly one of hurwitz, decay_rate, damping, found damping and hurwitz",
+    );
+}
+
+#[test]
+fn margin_of_unknown_kind() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { hurwtiz = 0.01 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.lateral.hurwtiz",
+        "unknown key; expected one of hurwitz, decay_rate, damping",
+    );
+}
+
+#[test]
+fn margin_that_is_not_a_table() {
+    let text = edited("lateral = { hurwitz = 0.01 }", "lateral = 0.01");
+    assert_field_error(
+        &text,
+        "stability.lateral",
+        "expected a table such as { hurwitz = 0.01 }, found a float",
+    );
+}
+
+#[test]
+fn hurwitz_margin_of_one() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { hurwitz = 1.0 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.lateral.hurwitz",
+        "1 is out of range; expected a number in [0, 1)",
+    );
+}
+
+#[test]
+fn negative_hurwitz_margin() {
+    let text = edited(
+        "longitudinal = { hurwitz = 0.0 }",
+        "longitudinal = { hurwitz = -0.01 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.longitudinal.hurwitz",
+        "-0.01 is out of range; expected a number in [0, 1)",
+    );
+}
+
+#[test]
+fn negative_decay_rate() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { decay_rate = -0.05 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.lateral.decay_rate",
+        "-0.05 is out of range; expected a number >= 0",
+    );
+}
+
+#[test]
+fn damping_ratio_of_one() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { damping = 1.0 }",
+    );
+    assert_field_error(
+        &text,
+        "stability.lateral.damping",
+        "1 is out of range; expected a number in [0, 1)",
+    );
+}
+
+#[test]
+fn too_few_front_points() {
+    let text = edited("points = 30", "points = 1");
+    assert_message(
+        &text,
+        "front.points: 1 is out of range; expected an integer in [2, 10000]",
+    );
+}
+
+#[test]
+fn too_many_front_points() {
+    let text = edited("points = 30", "points = 10001");
+    assert_field_error(&text, "front.points", "expected an integer in [2, 10000]");
+}
+
+#[test]
+fn front_points_that_are_not_an_integer() {
+    let text = edited("points = 30", "points = 30.0");
+    assert_field_error(&text, "front.points", "expected an integer, found a float");
+}
+
+#[test]
+fn gyration_of_wrong_length() {
+    let text = edited("# gyration = [3.27, 6.22, 6.22]", "gyration = [3.27, 6.22]");
+    assert_message(
+        &text,
+        "load.gyration: expected an array of 3 numbers [kx, ky, kz], found an array of 2 elements",
+    );
+}
+
+#[test]
+fn non_positive_gyration() {
+    let text = edited(
+        "# gyration = [3.27, 6.22, 6.22]",
+        "gyration = [3.27, 0.0, 6.22]",
+    );
+    assert_field_error(
+        &text,
+        "load.gyration[1]",
+        "0 is out of range; expected a number > 0",
+    );
+}

@@ -1,0 +1,241 @@
+//! Stability margins that do not depend on how a polynomial is scaled.
+//!
+//! Three margins, each positive exactly when the polynomial is Hurwitz:
+//! the normalised Hurwitz margin `η` (dimensionless, also independent of
+//! the time unit), the decay rate `σ` (1/s) and the minimum damping ratio
+//! `ζ` (dimensionless). DESIGN §2.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::StabilityError;
+use crate::hurwitz::{hurwitz_matrix, leading_minor};
+use crate::roots::try_roots;
+
+/// The normalised Hurwitz margin of a quartic, `η = Δ3/(a1 a2 a3)`
+/// (DESIGN §2), from the seed's Eq. (5).
+///
+/// Stable ⇔ `η > 0`. Returns `-∞` when a coefficient is not positive.
+/// Written out so it allocates nothing: it is the solver's inner loop.
+/// Equals [`hurwitz_margin`]`(a).eta`.
+#[inline]
+pub fn quartic_eta(a: &[f64; 5]) -> f64 {
+    let [a0, a1, a2, a3, a4] = *a;
+    // `!(x > 0)` also rejects NaN.
+    if !(a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0 && a4 > 0.0) {
+        return f64::NEG_INFINITY;
+    }
+    1.0 - a0 * a3 / (a1 * a2) - a1 * a4 / (a2 * a3)
+}
+
+/// The normalised Hurwitz margin of a polynomial of any degree, and what
+/// made it fail.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HurwitzMargin {
+    /// `η ≤ 1`; stable ⇔ `η > 0`; `-∞` when a coefficient is not positive.
+    pub eta: f64,
+    /// Why `η ≤ 0`; `None` when stable.
+    pub failed: Option<Failure>,
+}
+
+/// The first Routh–Hurwitz condition that a polynomial violates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Failure {
+    /// Coefficient `a_index` is not positive (or not finite), after the
+    /// polynomial was negated to make `a0 > 0`; `a0 = 0` is reported as
+    /// index 0 with value 0.
+    Coefficient {
+        /// `i` in `ai`, highest power first.
+        index: usize,
+        /// `ai` after the sign normalisation.
+        value: f64,
+    },
+    /// The Hurwitz determinant `Δ_order` is not positive; it is the one
+    /// whose normalised value set `η`.
+    Minor {
+        /// `k` in `Δk`.
+        order: usize,
+        /// `Δk` after the sign normalisation (not divided by `a1 ⋯ ak`).
+        value: f64,
+    },
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Coefficient { index, value } => {
+                write!(f, "coefficient a{index} = {value:e} is not positive")
+            }
+            Failure::Minor { order, value } => {
+                write!(f, "Hurwitz determinant Δ{order} = {value:e} is not positive")
+            }
+        }
+    }
+}
+
+/// The normalised Hurwitz margin of `a0 λⁿ + … + an`, for any degree.
+///
+/// After negating the polynomial if `a0 < 0`: if some `ai ≤ 0` (or is not
+/// finite), `η = −∞` and [`Failure::Coefficient`] names the first one.
+/// Otherwise, by the Liénard–Chipart criterion only every other Hurwitz
+/// determinant matters, and
+///
+/// `η = min over k ∈ {n−1, n−3, …, ≥ 1} of Δk / (a1 a2 ⋯ ak)`,
+///
+/// dividing each `Δk` by the product of the Hurwitz matrix's diagonal. For
+/// the quartic this is seed Eq. (5)'s `Δ3/(a1a2a3) = 1 − a0a3/(a1a2) −
+/// a1a4/(a2a3)` ([`quartic_eta`]); for degree ≤ 2 it is 1. Stable ⇔ `η > 0`.
+/// `η` is unchanged when the polynomial is multiplied by `k > 0` or time is
+/// rescaled (`λ → sλ`, `s > 0`).
+///
+/// # Panics
+/// If `a` is empty.
+#[track_caller]
+pub fn hurwitz_margin(a: &[f64]) -> HurwitzMargin {
+    assert!(!a.is_empty(), "a polynomial needs at least one coefficient");
+    // With no usable a0 there is no sign to normalise by; a0 itself then
+    // fails the positivity check below.
+    let sign = if a[0].is_finite() && a[0] != 0.0 {
+        a[0].signum()
+    } else {
+        1.0
+    };
+    let normalised: Vec<f64> = a.iter().map(|c| sign * c).collect();
+    if let Some((index, &value)) = normalised
+        .iter()
+        .enumerate()
+        .find(|(_, c)| !(c.is_finite() && **c > 0.0))
+    {
+        return HurwitzMargin {
+            eta: f64::NEG_INFINITY,
+            failed: Some(Failure::Coefficient { index, value }),
+        };
+    }
+
+    let hurwitz = hurwitz_matrix(&normalised);
+    // Dividing column j by its diagonal entry a_{j+1} turns each leading
+    // minor into Δk/(a1⋯ak) directly, with no overflow of the product.
+    let mut unit_diagonal = hurwitz.clone();
+    for (j, mut column) in unit_diagonal.column_iter_mut().enumerate() {
+        column /= normalised[j + 1];
+    }
+    let n = a.len() - 1;
+    let (eta, order) = (1..n)
+        .rev()
+        .step_by(2)
+        .map(|k| (leading_minor(&unit_diagonal, k), k))
+        .fold((1.0, None), |best, (ratio, k)| {
+            if ratio < best.0 { (ratio, Some(k)) } else { best }
+        });
+    let failed = match order {
+        Some(order) if eta <= 0.0 => Some(Failure::Minor {
+            order,
+            value: leading_minor(&hurwitz, order),
+        }),
+        _ => None,
+    };
+    HurwitzMargin { eta, failed }
+}
+
+/// The decay rate `σ = −max Re λ` over the roots, in 1/s: every root has
+/// `Re λ ≤ −σ`, so the slowest mode's envelope falls as `e^(−σt)`.
+///
+/// Positive ⇔ stable. `+∞` for a constant (no roots); `−∞` when the roots
+/// cannot be found ([`try_roots`] fails: `a0 = 0` or a coefficient not
+/// finite), the same verdict [`hurwitz_margin`] gives.
+///
+/// # Panics
+/// If `a` is empty.
+#[track_caller]
+pub fn decay_rate(a: &[f64]) -> f64 {
+    match try_roots(a) {
+        // Roots come least stable first.
+        Ok(roots) => roots.first().map_or(f64::INFINITY, |root| -root.value.re),
+        Err(_) => f64::NEG_INFINITY,
+    }
+}
+
+/// The smallest damping ratio `ζ = −Re λ / |λ|` over all roots.
+///
+/// A decaying real root has `ζ = 1` and a growing one `ζ = −1`; a root at
+/// `λ = 0` counts as `ζ = 0` (it neither decays nor grows), as does any
+/// root on the imaginary axis. Positive ⇔ stable. `+∞` for a constant (no
+/// roots); `−∞` when the roots cannot be found, as for [`decay_rate`].
+///
+/// # Panics
+/// If `a` is empty.
+#[track_caller]
+pub fn min_damping(a: &[f64]) -> f64 {
+    match try_roots(a) {
+        Ok(roots) => roots
+            .iter()
+            .map(|root| root.damping_ratio)
+            .fold(f64::INFINITY, f64::min),
+        Err(_) => f64::NEG_INFINITY,
+    }
+}
+
+/// Which margin a constraint is written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MarginKind {
+    /// [`hurwitz_margin`]'s `η`, dimensionless.
+    Hurwitz,
+    /// [`decay_rate`]'s `σ`, in 1/s.
+    DecayRate,
+    /// [`min_damping`]'s `ζ`, dimensionless.
+    Damping,
+}
+
+impl MarginKind {
+    /// Every kind, in a fixed order.
+    pub const ALL: [MarginKind; 3] = [MarginKind::Hurwitz, MarginKind::DecayRate, MarginKind::Damping];
+
+    /// This margin of the polynomial `a` (highest power first).
+    ///
+    /// # Panics
+    /// If `a` is empty.
+    #[track_caller]
+    pub fn evaluate(&self, a: &[f64]) -> f64 {
+        match self {
+            MarginKind::Hurwitz => hurwitz_margin(a).eta,
+            MarginKind::DecayRate => decay_rate(a),
+            MarginKind::Damping => min_damping(a),
+        }
+    }
+
+    /// The name used in problem files and reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            MarginKind::Hurwitz => "hurwitz",
+            MarginKind::DecayRate => "decay_rate",
+            MarginKind::Damping => "damping",
+        }
+    }
+
+    /// The unit of [`evaluate`](Self::evaluate)'s value: `""` when
+    /// dimensionless.
+    pub fn unit(&self) -> &'static str {
+        match self {
+            MarginKind::Hurwitz | MarginKind::Damping => "",
+            MarginKind::DecayRate => "1/s",
+        }
+    }
+}
+
+impl fmt::Display for MarginKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for MarginKind {
+    type Err = StabilityError;
+
+    /// Parses a [`name`](MarginKind::name).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        MarginKind::ALL
+            .into_iter()
+            .find(|kind| kind.name() == s)
+            .ok_or_else(|| StabilityError::UnknownMargin { name: s.to_owned() })
+    }
+}
