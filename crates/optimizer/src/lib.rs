@@ -7,6 +7,7 @@
 pub mod error;
 pub mod problem;
 pub mod cable;
+pub mod check;
 pub mod envelope;
 pub mod solver;
 pub mod spin;

@@ -141,7 +141,7 @@ impl Problem {
     /// Reads and validates a problem file's text.
     ///
     /// ```
-    /// use optimizer::problem::{MarginRequirement, Problem};
+    /// use slungwheel_optimizer::problem::{MarginRequirement, Problem};
     /// let text = include_str!("../../../problems/container-8x8x20.toml");
     /// let problem = Problem::from_toml_str(text).unwrap();
     /// assert_eq!(problem.system.load.weight, 10_000.0);
@@ -188,20 +188,18 @@ impl Problem {
 }
 
 fn read_load(load: &Section) -> Result<Load, ProblemError> {
-    let gyration = match load.optional("gyration") {
-        Some(field) => {
-            let [kx, ky, kz] = field.elements("[kx, ky, kz]")?;
-            Some([kx.positive()?, ky.positive()?, kz.positive()?])
-        }
-        None => None,
-    };
     Ok(Load {
         length: load.required("length")?.positive()?,
         width: load.required("width")?.positive()?,
         height: load.required("height")?.positive()?,
         weight: load.required("weight")?.positive()?,
-        gyration,
+        gyration: load.optional("gyration").map(read_gyration).transpose()?,
     })
+}
+
+fn read_gyration(field: Field) -> Result<[f64; 3], ProblemError> {
+    let [kx, ky, kz] = field.elements("[kx, ky, kz]")?;
+    Ok([kx.positive()?, ky.positive()?, kz.positive()?])
 }
 
 fn read_aero(aero: &Section) -> Result<Aero, ProblemError> {

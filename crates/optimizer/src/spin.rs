@@ -35,7 +35,7 @@ impl SpinInterval {
 
     /// Whether no spin meets the margin.
     pub fn is_empty(&self) -> bool {
-        !(self.lo <= self.hi)
+        self.lo.is_nan() || self.hi.is_nan() || self.lo > self.hi
     }
 }
 
@@ -141,9 +141,12 @@ mod tests {
             spin: 0.0,
         };
         let mass = system.mass(&wheel);
-        for &(delta, l, c) in &[(0.03, 60.0, 0.01), (0.1, 150.0, 0.05), (0.05, 20.0, 0.2)] {
+        for &(delta, l, c) in &[(0.03, 60.0, 0.01), (0.1, 40.0, 0.05), (0.05, 40.0, 0.02)] {
             let iv = lateral_spin_interval(&mass, &system.flight(delta), l, c);
-            assert!(!iv.is_empty() && iv.lo > 0.0 && iv.hi.is_finite(), "{iv:?}");
+            assert!(
+                !iv.is_empty() && iv.lo > 0.0 && iv.hi.is_finite(),
+                "{iv:?} at δ {delta}, l {l}, c {c}"
+            );
             for s in [iv.lo, iv.hi] {
                 let eta = eta_at(&system, wheel, delta, l, s);
                 assert!((eta - c).abs() < 1e-9, "η({s}) = {eta}, wanted {c}");
@@ -153,6 +156,22 @@ mod tests {
             assert!(eta_at(&system, wheel, delta, l, 0.9 * iv.lo) < c);
             assert!(eta_at(&system, wheel, delta, l, 1.1 * iv.hi) < c);
         }
+    }
+
+    #[test]
+    fn no_spin_is_needed_where_the_box_alone_meets_the_margin() {
+        let system = container();
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.05,
+            radius: 3.0,
+            spin: 0.0,
+        };
+        let mass = system.mass(&wheel);
+        let iv = lateral_spin_interval(&mass, &system.flight(0.1), 150.0, 0.05);
+        assert_eq!(iv.lo, 0.0);
+        assert!(eta_at(&system, wheel, 0.1, 150.0, 0.0) >= 0.05);
+        assert!((eta_at(&system, wheel, 0.1, 150.0, iv.hi) - 0.05).abs() < 1e-9);
     }
 
     #[test]

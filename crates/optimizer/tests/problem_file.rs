@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use model::{Aero, Load, Units, WheelShape};
-use optimizer::error::ProblemError;
-use optimizer::problem::{MarginRequirement, Problem, Range};
+use slungwheel_optimizer::error::ProblemError;
+use slungwheel_optimizer::problem::{MarginRequirement, Problem, Range};
 
 const IMPERIAL: &str = include_str!("../../../problems/container-8x8x20.toml");
 const SI: &str = include_str!("../../../problems/container-si.toml");

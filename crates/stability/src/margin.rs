@@ -239,3 +239,104 @@ impl FromStr for MarginKind {
             .ok_or_else(|| StabilityError::UnknownMargin { name: s.to_owned() })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn general_margin_matches_quartic_eta(
+            a in prop::array::uniform5(0.01f64..100.0)
+        ) {
+            let general = hurwitz_margin(&a).eta;
+            let quartic = quartic_eta(&a);
+            prop_assert!((general - quartic).abs() <= 1e-12 * quartic.abs().max(1.0));
+        }
+    }
+
+    #[test]
+    fn cubic_margin_is_one_minus_a0a3_over_a1a2() {
+        let a = [2.0, 3.0, 5.0, 7.0];
+        let margin = hurwitz_margin(&a);
+        assert!((margin.eta - (1.0 - 14.0 / 15.0)).abs() < 1e-15);
+        assert_eq!(margin.failed, None);
+    }
+
+    #[test]
+    fn low_degrees_with_positive_coefficients_have_margin_one() {
+        for a in [&[4.0][..], &[1.0, 2.0], &[3.0, 1e-3, 7.0], &[-3.0, -1.0, -2.0]] {
+            assert_eq!(hurwitz_margin(a), HurwitzMargin { eta: 1.0, failed: None });
+        }
+    }
+
+    #[test]
+    fn a_non_positive_coefficient_is_named() {
+        let margin = hurwitz_margin(&[1.0, 2.0, -3.0, 4.0, 0.0]);
+        assert_eq!(margin.eta, f64::NEG_INFINITY);
+        assert_eq!(margin.failed, Some(Failure::Coefficient { index: 2, value: -3.0 }));
+        // Negated to a0 > 0 first: −λ² + λ − 1 becomes λ² − λ + 1.
+        let negated = hurwitz_margin(&[-1.0, 1.0, -1.0]);
+        assert_eq!(negated.failed, Some(Failure::Coefficient { index: 1, value: -1.0 }));
+        let degenerate = hurwitz_margin(&[0.0, 1.0, 1.0]);
+        assert_eq!(degenerate.failed, Some(Failure::Coefficient { index: 0, value: 0.0 }));
+        assert!(matches!(
+            hurwitz_margin(&[1.0, f64::NAN]).failed,
+            Some(Failure::Coefficient { index: 1, .. })
+        ));
+    }
+
+    #[test]
+    fn a_non_positive_minor_is_named() {
+        // λ³ + λ² + λ + 2: Δ2 = a1a2 − a0a3 = −1.
+        let margin = hurwitz_margin(&[1.0, 1.0, 1.0, 2.0]);
+        assert!((margin.eta + 1.0).abs() < 1e-15);
+        let Some(Failure::Minor { order: 2, value }) = margin.failed else {
+            panic!("{:?}", margin.failed);
+        };
+        assert!((value + 1.0).abs() < 1e-15);
+        assert_eq!(
+            Failure::Minor { order: 2, value: -1.0 }.to_string(),
+            "Hurwitz determinant Δ2 = -1e0 is not positive"
+        );
+    }
+
+    #[test]
+    fn decay_rate_and_damping_of_a_known_quartic() {
+        // (λ + 1)(λ + 2)(λ² + λ + 4): slowest −1/2 ± i√15/2, ζ = 1/4.
+        let a = [1.0, 4.0, 9.0, 14.0, 8.0];
+        assert!((decay_rate(&a) - 0.5).abs() < 1e-14);
+        assert!((min_damping(&a) - 0.25).abs() < 1e-14);
+        // (λ − 1)(λ + 3): grows as e^t.
+        assert!((decay_rate(&[1.0, 2.0, -3.0]) + 1.0).abs() < 1e-15);
+        assert_eq!(min_damping(&[1.0, 2.0, -3.0]), -1.0);
+    }
+
+    #[test]
+    fn root_free_and_unsolvable_polynomials() {
+        assert_eq!(decay_rate(&[2.0]), f64::INFINITY);
+        assert_eq!(min_damping(&[2.0]), f64::INFINITY);
+        assert_eq!(decay_rate(&[0.0, 1.0]), f64::NEG_INFINITY);
+        assert_eq!(min_damping(&[1.0, f64::NAN]), f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn margin_kinds_evaluate_name_and_parse() {
+        let a = [1.0, 4.0, 9.0, 14.0, 8.0];
+        assert_eq!(MarginKind::Hurwitz.evaluate(&a), hurwitz_margin(&a).eta);
+        assert_eq!(MarginKind::DecayRate.evaluate(&a), decay_rate(&a));
+        assert_eq!(MarginKind::Damping.evaluate(&a), min_damping(&a));
+        let names: Vec<String> = MarginKind::ALL.iter().map(ToString::to_string).collect();
+        assert_eq!(names, ["hurwitz", "decay_rate", "damping"]);
+        let units: Vec<&str> = MarginKind::ALL.iter().map(MarginKind::unit).collect();
+        assert_eq!(units, ["", "1/s", ""]);
+        for kind in MarginKind::ALL {
+            assert_eq!(kind.name().parse::<MarginKind>(), Ok(kind));
+        }
+        assert_eq!(
+            "zeta".parse::<MarginKind>(),
+            Err(StabilityError::UnknownMargin { name: "zeta".into() })
+        );
+    }
+}

@@ -213,3 +213,165 @@ fn newton_polish(p: &Poly, slope: &Poly, mut z: Complex<f64>) -> Complex<f64> {
     }
     z
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex<f64> {
+        Complex::new(re, im)
+    }
+
+    fn values(a: &[f64]) -> Vec<Complex<f64>> {
+        roots(a).iter().map(|root| root.value).collect()
+    }
+
+    /// The largest error of `found` against `truth`, relative to each true
+    /// root's modulus, pairing them in order.
+    fn worst_relative_error(found: &[Complex<f64>], truth: &[Complex<f64>]) -> f64 {
+        assert_eq!(found.len(), truth.len());
+        found
+            .iter()
+            .zip(truth)
+            .map(|(f, t)| (f - t).norm() / t.norm())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn oscillator_times_two_unstable_reals_sorted_least_stable_first() {
+        // (λ² + 1)(λ − 1)(λ − 2)
+        let p = Poly::new(vec![1.0, 0.0, 1.0]).mul(&Poly::new(vec![1.0, -3.0, 2.0]));
+        let found = values(&p.coeffs);
+        let truth = [c(2.0, 0.0), c(1.0, 0.0), c(0.0, 1.0), c(0.0, -1.0)];
+        assert!(worst_relative_error(&found, &truth) < 1e-14, "{found:?}");
+        assert_eq!(found[3], found[2].conj(), "pairs are exact conjugates");
+    }
+
+    #[test]
+    fn quartic_with_coefficients_from_1e_minus_6_to_1e8() {
+        let truth = [c(-1e-3, 0.0), c(-1.0, 0.0), c(-10.0, 1e7), c(-10.0, -1e7)];
+        let p = Poly::from_roots(&truth).scale(1e-6);
+        let magnitudes = p.coeffs.iter().map(|x| x.abs());
+        let span = magnitudes.clone().fold(0.0, f64::max) / magnitudes.fold(f64::INFINITY, f64::min);
+        assert!(span > 1e13, "coefficients span {span:e}: {:?}", p.coeffs);
+        // Sorted order: −1e-3, −1, then the pair.
+        assert!(worst_relative_error(&values(&p.coeffs), &truth) < 1e-9);
+    }
+
+    #[test]
+    fn sextic_that_unbalanced_qr_gets_wrong_to_7e_8() {
+        // Roots over nine decades; without balancing and polishing the
+        // smallest comes out with a relative error of about 7e-8.
+        let truth = [
+            c(-1e-6, 0.0),
+            c(-1e-3, 0.0),
+            c(-1.0, 0.0),
+            c(-10.0, 1e4),
+            c(-10.0, -1e4),
+            c(-1e3, 0.0),
+        ];
+        let p = Poly::from_roots(&truth).scale(1e-6);
+        assert!(worst_relative_error(&values(&p.coeffs), &truth) < 1e-12);
+    }
+
+    #[test]
+    fn degrees_one_to_eight() {
+        let all = [
+            c(-0.5, 0.0),
+            c(-2.0, 3.0),
+            c(-2.0, -3.0),
+            c(1.5, 0.0),
+            c(-0.1, 0.7),
+            c(-0.1, -0.7),
+            c(-40.0, 0.0),
+            c(-4.0, 0.0),
+        ];
+        for degree in 1..=8 {
+            let mut truth = all[..degree].to_vec();
+            // Keep conjugate pairs whole: a pair cut in half loses its upper
+            // member to a real root.
+            if truth.last().is_some_and(|z| z.im > 0.0) {
+                *truth.last_mut().unwrap() = c(-7.0, 0.0);
+            }
+            let found = values(&Poly::from_roots(&truth).coeffs);
+            truth.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
+            assert!(worst_relative_error(&found, &truth) < 1e-12, "degree {degree}: {found:?}");
+        }
+    }
+
+    #[test]
+    fn roots_symmetric_about_zero_do_not_stall_the_qr() {
+        // nalgebra's QR alone never converges on λ⁴ + 1 or λ⁸ − 1.
+        for degree in [4, 6, 8, 10] {
+            for constant in [1.0, -1.0, 1e6] {
+                let mut a = vec![0.0; degree + 1];
+                a[0] = 1.0;
+                a[degree] = constant;
+                let p = Poly::new(a);
+                let found = values(&p.coeffs);
+                let radius = constant.abs().powf(1.0 / degree as f64);
+                assert_eq!(found.len(), degree);
+                for z in found {
+                    assert!((z.norm() - radius).abs() < 1e-13 * radius, "{z}");
+                    assert!(p.eval_complex(z).norm() < 1e-14 * constant.abs() * degree as f64);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn equal_real_parts_keep_pairs_together() {
+        // (λ + 1)(λ² + 2λ + 2)(λ² + 2λ + 5): −1, −1 ± i, −1 ± 2i.
+        let p = Poly::new(vec![1.0, 1.0])
+            .mul(&Poly::new(vec![1.0, 2.0, 2.0]))
+            .mul(&Poly::new(vec![1.0, 2.0, 5.0]));
+        let found = values(&p.coeffs);
+        let imaginary: Vec<f64> = found.iter().map(|z| z.im.round()).collect();
+        assert_eq!(imaginary, [0.0, 1.0, -1.0, 2.0, -2.0], "{found:?}");
+    }
+
+    #[test]
+    fn trailing_zero_coefficients_give_exact_zero_roots() {
+        // λ²(λ + 3)
+        let found = roots(&[2.0, 6.0, 0.0, 0.0]);
+        assert_eq!(found[0].value, c(0.0, 0.0));
+        assert_eq!(found[1].value, c(0.0, 0.0));
+        assert_eq!(found[0].damping_ratio, 0.0);
+        assert!((found[2].value.re + 3.0).abs() < 1e-15);
+        assert!(roots(&[5.0]).is_empty());
+    }
+
+    #[test]
+    fn root_reports_damping_frequency_and_period() {
+        let root = Root::new(c(-3.0, 4.0));
+        assert_eq!(root.natural_frequency, 5.0);
+        assert_eq!(root.damping_ratio, 0.6);
+        assert_eq!(root.period, Some(TAU / 4.0));
+        let growing = Root::new(c(2.0, 0.0));
+        assert_eq!((growing.damping_ratio, growing.period), (-1.0, None));
+    }
+
+    #[test]
+    fn unsolvable_polynomials_are_errors() {
+        assert_eq!(try_roots(&[0.0, 1.0]), Err(StabilityError::LeadingZero));
+        assert_eq!(
+            try_roots(&[1.0, f64::INFINITY]),
+            Err(StabilityError::NotFinite { index: 1, value: f64::INFINITY })
+        );
+    }
+
+    #[test]
+    fn balancing_evens_out_rows_and_columns_without_moving_eigenvalues() {
+        let a = [1e-6, 1e-3, 1e2, 1e5, 1e2];
+        let plain = companion_matrix(&a);
+        let mut balanced = plain.clone();
+        balance(&mut balanced);
+        let spread = |m: &DMatrix<f64>| m.abs().max() / m.iter().filter(|v| **v != 0.0).map(|v| v.abs()).fold(f64::INFINITY, f64::min);
+        assert!(spread(&balanced) < 1e-3 * spread(&plain));
+        // A diagonal similarity by powers of 2 is exact: same trace, same
+        // characteristic polynomial up to rounding in the determinant.
+        assert_eq!(balanced.trace(), plain.trace());
+        let relative = (balanced.determinant() - plain.determinant()).abs() / plain.determinant().abs();
+        assert!(relative < 1e-12);
+    }
+}
