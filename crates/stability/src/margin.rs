@@ -112,14 +112,28 @@ pub fn hurwitz_margin(a: &[f64]) -> HurwitzMargin {
         };
     }
 
-    let hurwitz = hurwitz_matrix(&normalised);
+    let n = a.len() - 1;
+    if n <= 2 {
+        return HurwitzMargin {
+            eta: 1.0,
+            failed: None,
+        };
+    }
+    // η is the same for p(λ) and k·p(ρλ); computing it for the k, ρ that
+    // make a0 = an = 1 makes the *computed* η the same too, since the LU
+    // below would otherwise pivot differently as the rows change scale.
+    let root_scale = (normalised[n] / normalised[0]).powf(1.0 / n as f64);
+    let canonical: Vec<f64> = normalised
+        .iter()
+        .enumerate()
+        .map(|(i, c)| c / normalised[0] / root_scale.powi(i as i32))
+        .collect();
     // Dividing column j by its diagonal entry a_{j+1} turns each leading
     // minor into Δk/(a1⋯ak) directly, with no overflow of the product.
-    let mut unit_diagonal = hurwitz.clone();
+    let mut unit_diagonal = hurwitz_matrix(&canonical);
     for (j, mut column) in unit_diagonal.column_iter_mut().enumerate() {
-        column /= normalised[j + 1];
+        column /= canonical[j + 1];
     }
-    let n = a.len() - 1;
     let (eta, order) = (1..n)
         .rev()
         .step_by(2)
@@ -130,7 +144,7 @@ pub fn hurwitz_margin(a: &[f64]) -> HurwitzMargin {
     let failed = match order {
         Some(order) if eta <= 0.0 => Some(Failure::Minor {
             order,
-            value: leading_minor(&hurwitz, order),
+            value: leading_minor(&hurwitz_matrix(&normalised), order),
         }),
         _ => None,
     };

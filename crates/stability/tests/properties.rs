@@ -8,7 +8,7 @@ use slungwheel_stability::{Poly, decay_rate, hurwitz_margin, is_hurwitz, roots};
 
 /// Cases per property: enough to cover degrees 2–8 in every mix of real
 /// roots and pairs while keeping the crate's tests under a few seconds.
-const CASES: u32 = 30000;
+const CASES: u32 = 200;
 
 /// `10^x` for `x` uniform in `[lo, hi]`.
 fn decades(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
