@@ -198,12 +198,34 @@ struct AtRadius {
     slack: f64,
     energy: f64,
     mass: MassProperties,
+    /// Where the envelope decided `s`, `s_hi` and the longitudinal margin.
+    critical: [EnvelopePoint; 3],
 }
 
 impl AtRadius {
     fn feasible(&self) -> bool {
         self.slack >= 0.0
     }
+}
+
+/// A point of the envelope with its flight condition worked out.
+#[derive(Debug, Clone, Copy)]
+struct CriticalPoint {
+    flight: model::FlightCondition,
+    cable_length: f64,
+}
+
+/// Where the envelope's worst case is looked for: everywhere (grid and
+/// refinement), or only at points known to have been critical. The
+/// solver works with the second and checks with the first: the exchange
+/// method of semi-infinite programming. A design optimal over a subset of
+/// the envelope that is feasible over all of it, with the same energy, is
+/// optimal over all of it, because fewer constraints can only lower the
+/// optimum.
+#[derive(Clone, Copy)]
+enum Scope<'s> {
+    Envelope,
+    Points(&'s [CriticalPoint]),
 }
 
 /// The sizing problem with its requirements unpacked.
@@ -221,6 +243,9 @@ fn hurwitz_threshold(req: &MarginRequirement, mode: &'static str) -> Result<f64,
         _ => Err(SolveError::UnsupportedRequirement { mode }),
     }
 }
+
+/// Rounds of the exchange method before giving up on a weight.
+const EXCHANGE_ROUNDS: usize = 50;
 
 impl<'a> Sizing<'a> {
     fn new(problem: &'a Problem, settings: &'a SolveSettings) -> Result<Self, SolveError> {
@@ -252,6 +277,58 @@ impl<'a> Sizing<'a> {
         found.point
     }
 
+    /// The smallest value of `f` within `scope`.
+    fn lowest<F: envelope::EnvelopeFn>(&self, scope: Scope, f: &F) -> EnvelopePoint {
+        match scope {
+            Scope::Envelope => self.minimize(self.settings.grid, f),
+            Scope::Points(points) => {
+                self.count(points.len() as u64);
+                points
+                    .iter()
+                    .map(|p| EnvelopePoint {
+                        value: f(&p.flight, p.cable_length),
+                        drag_to_weight: p.flight.drag_to_weight,
+                        cable_length: p.cable_length,
+                    })
+                    .min_by(|a, b| a.value.total_cmp(&b.value))
+                    .expect("a scope holds at least one point")
+            }
+        }
+    }
+
+    /// The corners of the envelope: where the search for critical points starts.
+    fn corners(&self) -> Vec<CriticalPoint> {
+        let env = &self.problem.envelope;
+        [env.drag_to_weight.lo, env.drag_to_weight.hi]
+            .iter()
+            .flat_map(|&delta| {
+                let flight = self.problem.system.flight(delta);
+                [env.cable_length.lo, env.cable_length.hi].map(|cable_length| CriticalPoint {
+                    flight,
+                    cable_length,
+                })
+            })
+            .collect()
+    }
+
+    /// Adds the points that decided `truth` to `set`; whether any was new.
+    fn learn(&self, set: &mut Vec<CriticalPoint>, truth: &AtRadius) -> bool {
+        let mut added = false;
+        for p in truth.critical {
+            let known = set.iter().any(|q| {
+                q.flight.drag_to_weight == p.drag_to_weight && q.cable_length == p.cable_length
+            });
+            if !known {
+                set.push(CriticalPoint {
+                    flight: self.problem.system.flight(p.drag_to_weight),
+                    cable_length: p.cable_length,
+                });
+                added = true;
+            }
+        }
+        added
+    }
+
     /// Worst-case margin of `mode` for a wheel, certified on the dense grid.
     fn certified(&self, mode: Mode, wheel: &Wheel) -> EnvelopePoint {
         let mass = self.problem.system.mass(wheel);
@@ -269,33 +346,31 @@ impl<'a> Sizing<'a> {
     }
 
     /// The longitudinal worst case, which depends on the wheel only through `B'`.
-    fn longitudinal_worst(&self, mass: &MassProperties) -> EnvelopePoint {
-        self.minimize(self.settings.grid, &|flight: &model::FlightCondition, l: f64| {
+    fn longitudinal_worst(&self, scope: Scope, mass: &MassProperties) -> EnvelopePoint {
+        self.lowest(scope, &|flight: &model::FlightCondition, l: f64| {
             quartic_eta(&model::longitudinal_quartic(mass, flight, l))
         })
     }
 
     /// The cheapest lateral spin at `(w, r)` and how feasible it is.
-    fn at_radius(&self, fraction: f64, radius: f64) -> AtRadius {
+    fn at_radius(&self, scope: Scope, fraction: f64, radius: f64) -> AtRadius {
         let bounds = &self.problem.wheel;
         let mass = self.problem.system.mass(&self.wheel(fraction, radius, 0.0));
         let c = self.lateral_min;
-        let grid = self.settings.grid;
         // Largest lower end over the envelope (a minimum of its negative) …
-        let s_lo = -self
-            .minimize(grid, &|flight: &model::FlightCondition, l: f64| {
-                -lateral_spin_interval(&mass, flight, l, c).lo
-            })
-            .value;
+        let mut lo_at = self.lowest(scope, &|flight: &model::FlightCondition, l: f64| {
+            -lateral_spin_interval(&mass, flight, l, c).lo
+        });
+        lo_at.value = -lo_at.value;
         // … and smallest upper end.
-        let s_hi = self
-            .minimize(grid, &|flight: &model::FlightCondition, l: f64| {
-                lateral_spin_interval(&mass, flight, l, c).hi
-            })
-            .value;
+        let hi_at = self.lowest(scope, &|flight: &model::FlightCondition, l: f64| {
+            lateral_spin_interval(&mass, flight, l, c).hi
+        });
+        let lon_at = self.longitudinal_worst(scope, &mass);
+        let (s_lo, s_hi) = (lo_at.value, hi_at.value);
         let h_tip = mass.c1 * bounds.max_tip_speed / radius;
         let s_tip = h_tip * h_tip / mass.a_roll;
-        let longitudinal = self.longitudinal_worst(&mass).value - self.longitudinal_min;
+        let longitudinal = lon_at.value - self.longitudinal_min;
         let s = s_lo.max(0.0);
         let spin_slack = if s > 0.0 {
             s_tip.min(s_hi) / s - 1.0
@@ -322,6 +397,7 @@ impl<'a> Sizing<'a> {
             slack: if slack.is_nan() { -1.0 } else { slack },
             energy,
             mass,
+            critical: [lo_at, hi_at, lon_at],
         }
     }
 
@@ -341,18 +417,18 @@ impl<'a> Sizing<'a> {
 
     /// The most feasible radius at weight fraction `w`: the scan's best,
     /// refined by Brent on the slack.
-    fn best_slack(&self, fraction: f64) -> AtRadius {
+    fn best_slack(&self, scope: Scope, fraction: f64) -> AtRadius {
         let scan: Vec<AtRadius> = self
             .radii()
             .iter()
-            .map(|&r| self.at_radius(fraction, r))
+            .map(|&r| self.at_radius(scope, fraction, r))
             .collect();
         let k = (0..scan.len())
             .max_by(|&a, &b| scan[a].slack.total_cmp(&scan[b].slack))
             .unwrap_or(0);
         let lo = scan[k.saturating_sub(1)].radius;
         let hi = scan[(k + 1).min(scan.len() - 1)].radius;
-        let refined = self.brent_on_radius(fraction, lo, hi, |d| -d.slack);
+        let refined = self.brent_on_radius(scope, fraction, lo, hi, |d| -d.slack);
         match refined {
             Some(d) if d.slack > scan[k].slack => d,
             _ => scan[k],
@@ -363,6 +439,7 @@ impl<'a> Sizing<'a> {
     /// Brent's method.
     fn brent_on_radius(
         &self,
+        scope: Scope,
         fraction: f64,
         lo: f64,
         hi: f64,
@@ -371,22 +448,24 @@ impl<'a> Sizing<'a> {
         if hi <= lo {
             return None;
         }
-        struct OnRadius<'s, 'p, G> {
+        struct OnRadius<'s, 'p, 'c, G> {
             sizing: &'s Sizing<'p>,
+            scope: Scope<'c>,
             fraction: f64,
             objective: G,
         }
-        impl<G: Fn(&AtRadius) -> f64> CostFunction for OnRadius<'_, '_, G> {
+        impl<G: Fn(&AtRadius) -> f64> CostFunction for OnRadius<'_, '_, '_, G> {
             type Param = f64;
             type Output = f64;
             fn cost(&self, r: &f64) -> Result<f64, argmin::core::Error> {
-                let v = (self.objective)(&self.sizing.at_radius(self.fraction, *r));
+                let v = (self.objective)(&self.sizing.at_radius(self.scope, self.fraction, *r));
                 Ok(if v.is_nan() { f64::MAX } else { v.clamp(-f64::MAX, f64::MAX) })
             }
         }
         let solver = BrentOpt::new(lo, hi).set_tolerance(1e-10, 1e-12 * hi);
         let problem = OnRadius {
             sizing: self,
+            scope,
             fraction,
             objective,
         };
@@ -394,17 +473,26 @@ impl<'a> Sizing<'a> {
             .configure(|state| state.max_iters(100))
             .run()
             .ok()?;
-        result.state.best_param.map(|r| self.at_radius(fraction, r))
+        result
+            .state
+            .best_param
+            .map(|r| self.at_radius(scope, fraction, r))
     }
 
     /// The feasibility boundary between a feasible and an infeasible radius.
-    fn feasibility_boundary(&self, fraction: f64, feasible: f64, infeasible: f64) -> AtRadius {
-        let (mut good, mut bad) = (self.at_radius(fraction, feasible), infeasible);
+    fn feasibility_boundary(
+        &self,
+        scope: Scope,
+        fraction: f64,
+        feasible: AtRadius,
+        infeasible: f64,
+    ) -> AtRadius {
+        let (mut good, mut bad) = (feasible, infeasible);
         for _ in 0..100 {
             if (good.radius - bad).abs() <= 1e-13 * bad.abs().max(good.radius.abs()) {
                 break;
             }
-            let mid = self.at_radius(fraction, 0.5 * (good.radius + bad));
+            let mid = self.at_radius(scope, fraction, 0.5 * (good.radius + bad));
             if mid.feasible() {
                 good = mid;
             } else {
@@ -414,9 +502,10 @@ impl<'a> Sizing<'a> {
         good
     }
 
-    /// The minimum-energy feasible design at weight fraction `w`, or `None`.
-    /// `hint` is the neighbouring front point's radius (continuation).
-    fn min_energy(&self, fraction: f64, hint: Option<f64>) -> Option<AtRadius> {
+    /// The minimum-energy feasible design at weight fraction `w` within
+    /// `scope`, or `None`. `hint` is the neighbouring front point's radius
+    /// (continuation): it joins the scan.
+    fn min_energy(&self, scope: Scope, fraction: f64, hint: Option<f64>) -> Option<AtRadius> {
         let mut radii = self.radii();
         if let Some(r) = hint {
             let at = radii.partition_point(|&x| x < r);
@@ -424,7 +513,10 @@ impl<'a> Sizing<'a> {
                 radii.insert(at, r);
             }
         }
-        let scan: Vec<AtRadius> = radii.iter().map(|&r| self.at_radius(fraction, r)).collect();
+        let scan: Vec<AtRadius> = radii
+            .iter()
+            .map(|&r| self.at_radius(scope, fraction, r))
+            .collect();
         let best = (0..scan.len())
             .filter(|&k| scan[k].feasible())
             .min_by(|&a, &b| scan[a].energy.total_cmp(&scan[b].energy))?;
@@ -445,12 +537,12 @@ impl<'a> Sizing<'a> {
             let far = if scan[k].feasible() {
                 far
             } else {
-                let edge = self.feasibility_boundary(fraction, near, far);
+                let edge = self.feasibility_boundary(scope, fraction, scan[best], far);
                 consider(edge);
                 edge.radius
             };
             let (lo, hi) = if near < far { (near, far) } else { (far, near) };
-            if let Some(d) = self.brent_on_radius(fraction, lo, hi, |d| {
+            if let Some(d) = self.brent_on_radius(scope, fraction, lo, hi, |d| {
                 if d.feasible() { d.energy } else { f64::INFINITY }
             }) {
                 consider(d);
@@ -459,13 +551,61 @@ impl<'a> Sizing<'a> {
         Some(candidate)
     }
 
+    /// Checks a design found within a subset of the envelope against the
+    /// whole envelope: `Ok` with the true design when the subset's answer
+    /// stands, `Err` with the true design when the subset missed a
+    /// critical point (now added to `set`).
+    fn verify(&self, set: &mut Vec<CriticalPoint>, fraction: f64, found: &AtRadius) -> Result<AtRadius, AtRadius> {
+        let mut truth = self.at_radius(Scope::Envelope, fraction, found.radius);
+        // Both are values at points of the envelope, so the larger lower end
+        // is the better estimate of its supremum.
+        truth.s = truth.s.max(found.s);
+        truth.energy = truth.energy.max(found.energy);
+        let stands = truth.feasible() && truth.s <= found.s * (1.0 + 1e-12);
+        let added = self.learn(set, &truth);
+        if stands || !added { Ok(truth) } else { Err(truth) }
+    }
+
+    /// The minimum-energy design at weight fraction `w` over the whole
+    /// envelope, by the exchange method.
+    fn min_energy_verified(
+        &self,
+        set: &mut Vec<CriticalPoint>,
+        fraction: f64,
+        hint: Option<f64>,
+    ) -> Option<AtRadius> {
+        for _ in 0..EXCHANGE_ROUNDS {
+            let found = self.min_energy(Scope::Points(set), fraction, hint)?;
+            match self.verify(set, fraction, &found) {
+                Ok(truth) => return truth.feasible().then_some(truth),
+                Err(_) => continue,
+            }
+        }
+        self.min_energy(Scope::Envelope, fraction, hint)
+    }
+
+    /// Whether weight fraction `w` has a feasible design over the whole
+    /// envelope, learning critical points on the way.
+    fn feasible_verified(&self, set: &mut Vec<CriticalPoint>, fraction: f64) -> bool {
+        for _ in 0..EXCHANGE_ROUNDS {
+            let found = self.best_slack(Scope::Points(set), fraction);
+            if !found.feasible() {
+                return false;
+            }
+            if let Ok(truth) = self.verify(set, fraction, &found) {
+                return truth.feasible();
+            }
+        }
+        self.best_slack(Scope::Envelope, fraction).feasible()
+    }
+
     /// Bisection for the lightest feasible weight fraction in `[lo, hi]`,
     /// `hi` feasible and `lo` not.
-    fn lightest(&self, mut lo: f64, mut hi: f64) -> f64 {
+    fn lightest(&self, set: &mut Vec<CriticalPoint>, mut lo: f64, mut hi: f64) -> f64 {
         let tol = self.settings.weight_tolerance;
         while hi - lo > tol * hi {
             let mid = 0.5 * (lo + hi);
-            if self.best_slack(mid).feasible() {
+            if self.feasible_verified(set, mid) {
                 hi = mid;
             } else {
                 lo = mid;
@@ -528,7 +668,7 @@ impl<'a> Sizing<'a> {
             .map(|(w, r)| {
                 let wheel = self.wheel(w, r, 0.0);
                 let mass = self.problem.system.mass(&wheel);
-                (self.longitudinal_worst(&mass), wheel)
+                (self.longitudinal_worst(Scope::Envelope, &mass), wheel)
             })
             .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
             .expect("at least one candidate wheel");
@@ -633,20 +773,21 @@ pub fn solve(
         seconds: started.elapsed().as_secs_f64(),
     };
 
+    // Envelope points known to be critical, shared by every weight: the
+    // worst case rarely moves along the front.
+    let mut set = sizing.corners();
     // The lightest feasible wheel: a coarse scan upwards for a feasible
     // fraction, then bisection below it.
-    let lightest = if sizing.best_slack(bounds.lo).feasible() {
+    let lightest = if sizing.feasible_verified(&mut set, bounds.lo) {
         Some(bounds.lo)
     } else {
         let steps = 16;
-        let fractions: Vec<f64> = (1..=steps)
-            .map(|i| bounds.lo + (bounds.hi - bounds.lo) * i as f64 / steps as f64)
-            .collect();
         let mut below = bounds.lo;
         let mut found = None;
-        for &w in &fractions {
-            if sizing.best_slack(w).feasible() {
-                found = Some(sizing.lightest(below, w));
+        for i in 1..=steps {
+            let w = bounds.lo + (bounds.hi - bounds.lo) * i as f64 / steps as f64;
+            if sizing.feasible_verified(&mut set, w) {
+                found = Some(sizing.lightest(&mut set, below, w));
                 break;
             }
             below = w;
@@ -674,7 +815,7 @@ pub fn solve(
     let mut designs: Vec<(f64, AtRadius)> = Vec::with_capacity(n);
     let mut hint = None;
     for &w in &fractions {
-        if let Some(d) = sizing.min_energy(w, hint) {
+        if let Some(d) = sizing.min_energy_verified(&mut set, w, hint) {
             hint = Some(d.radius);
             designs.push((w, d));
         }

@@ -66,8 +66,9 @@ pub fn is_hurwitz(a: &[f64]) -> bool {
     let mut lower: Vec<f64> = a.iter().skip(1).step_by(2).map(|c| sign * c).collect();
     for _ in 1..a.len() {
         let pivot = lower[0];
-        // `!(x > 0)` also catches a NaN from overflowing intermediate rows.
-        if !(pivot > 0.0) {
+        // A NaN or infinity means the array overflowed: no verdict, so not
+        // stable.
+        if !(pivot.is_finite() && pivot > 0.0) {
             return false;
         }
         let ratio = upper[0] / pivot;
@@ -136,7 +137,11 @@ mod tests {
 
     /// (λ + 1)ⁿ for n = 0 … 8.
     fn binomials() -> impl Iterator<Item = Poly> {
-        (0..=8).map(|n| (0..n).fold(Poly::constant(1.0), |p, _| p.mul(&Poly::new(vec![1.0, 1.0]))))
+        (0..=8).map(|n| {
+            (0..n).fold(Poly::constant(1.0), |p, _| {
+                p.mul(&Poly::new(vec![1.0, 1.0]))
+            })
+        })
     }
 
     #[test]
@@ -152,12 +157,12 @@ mod tests {
     #[test]
     fn routh_rejects_unstable_and_marginal_polynomials() {
         let unstable: [&[f64]; 6] = [
-            &[1.0, -1.0],                // λ − 1
-            &[1.0, 0.0, 1.0],            // λ² + 1: on the axis
-            &[1.0, 1.0, 1.0, 1.0],       // (λ + 1)(λ² + 1)
-            &[1.0, 1.0, 1.0, 2.0],       // all ai > 0 but Δ2 < 0
-            &[1.0, 1.0, 2.0, 2.0, 3.0],  // all ai > 0 but Δ3 < 0
-            &[1.0, 2.0, 3.0, 4.0, 0.0],  // a root at 0
+            &[1.0, -1.0],               // λ − 1
+            &[1.0, 0.0, 1.0],           // λ² + 1: on the axis
+            &[1.0, 1.0, 1.0, 1.0],      // (λ + 1)(λ² + 1)
+            &[1.0, 1.0, 1.0, 2.0],      // all ai > 0 but Δ2 < 0
+            &[1.0, 1.0, 2.0, 2.0, 3.0], // all ai > 0 but Δ3 < 0
+            &[1.0, 2.0, 3.0, 4.0, 0.0], // a root at 0
         ];
         for a in unstable {
             assert!(!is_hurwitz(a), "{a:?}");

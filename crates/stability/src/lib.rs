@@ -22,7 +22,7 @@
 //!   `Re λ ≤ −σ`, i.e. `p(λ − σ')` is Hurwitz for every `σ' < σ`
 //!   ([`Poly::shift`]).
 //! - `damping` ([`min_damping`]): `ζ = min −Re λ/|λ|` over the roots,
-//!   which come from the companion matrix ([`roots`]).
+//!   which come from the companion matrix ([`roots()`]).
 //!
 //! ```
 //! use slungwheel_stability::{Poly, decay_rate, hurwitz_margin, is_hurwitz, quartic_delta3};

@@ -38,7 +38,7 @@ pub struct HurwitzMargin {
     pub failed: Option<Failure>,
 }
 
-/// The first Routh–Hurwitz condition that a polynomial violates.
+/// The Routh–Hurwitz condition that made `η ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Failure {
     /// Coefficient `a_index` is not positive (or not finite), after the
@@ -67,7 +67,10 @@ impl fmt::Display for Failure {
                 write!(f, "coefficient a{index} = {value:e} is not positive")
             }
             Failure::Minor { order, value } => {
-                write!(f, "Hurwitz determinant Δ{order} = {value:e} is not positive")
+                write!(
+                    f,
+                    "Hurwitz determinant Δ{order} = {value:e} is not positive"
+                )
             }
         }
     }
@@ -139,7 +142,11 @@ pub fn hurwitz_margin(a: &[f64]) -> HurwitzMargin {
         .step_by(2)
         .map(|k| (leading_minor(&unit_diagonal, k), k))
         .fold((1.0, None), |best, (ratio, k)| {
-            if ratio < best.0 { (ratio, Some(k)) } else { best }
+            if ratio < best.0 {
+                (ratio, Some(k))
+            } else {
+                best
+            }
         });
     let failed = match order {
         Some(order) if eta <= 0.0 => Some(Failure::Minor {
@@ -202,7 +209,11 @@ pub enum MarginKind {
 
 impl MarginKind {
     /// Every kind, in a fixed order.
-    pub const ALL: [MarginKind; 3] = [MarginKind::Hurwitz, MarginKind::DecayRate, MarginKind::Damping];
+    pub const ALL: [MarginKind; 3] = [
+        MarginKind::Hurwitz,
+        MarginKind::DecayRate,
+        MarginKind::Damping,
+    ];
 
     /// This margin of the polynomial `a` (highest power first).
     ///
@@ -257,6 +268,7 @@ impl FromStr for MarginKind {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::poly::Poly;
     use proptest::prelude::*;
 
     proptest! {
@@ -280,8 +292,19 @@ mod tests {
 
     #[test]
     fn low_degrees_with_positive_coefficients_have_margin_one() {
-        for a in [&[4.0][..], &[1.0, 2.0], &[3.0, 1e-3, 7.0], &[-3.0, -1.0, -2.0]] {
-            assert_eq!(hurwitz_margin(a), HurwitzMargin { eta: 1.0, failed: None });
+        for a in [
+            &[4.0][..],
+            &[1.0, 2.0],
+            &[3.0, 1e-3, 7.0],
+            &[-3.0, -1.0, -2.0],
+        ] {
+            assert_eq!(
+                hurwitz_margin(a),
+                HurwitzMargin {
+                    eta: 1.0,
+                    failed: None
+                }
+            );
         }
     }
 
@@ -289,12 +312,30 @@ mod tests {
     fn a_non_positive_coefficient_is_named() {
         let margin = hurwitz_margin(&[1.0, 2.0, -3.0, 4.0, 0.0]);
         assert_eq!(margin.eta, f64::NEG_INFINITY);
-        assert_eq!(margin.failed, Some(Failure::Coefficient { index: 2, value: -3.0 }));
+        assert_eq!(
+            margin.failed,
+            Some(Failure::Coefficient {
+                index: 2,
+                value: -3.0
+            })
+        );
         // Negated to a0 > 0 first: −λ² + λ − 1 becomes λ² − λ + 1.
         let negated = hurwitz_margin(&[-1.0, 1.0, -1.0]);
-        assert_eq!(negated.failed, Some(Failure::Coefficient { index: 1, value: -1.0 }));
+        assert_eq!(
+            negated.failed,
+            Some(Failure::Coefficient {
+                index: 1,
+                value: -1.0
+            })
+        );
         let degenerate = hurwitz_margin(&[0.0, 1.0, 1.0]);
-        assert_eq!(degenerate.failed, Some(Failure::Coefficient { index: 0, value: 0.0 }));
+        assert_eq!(
+            degenerate.failed,
+            Some(Failure::Coefficient {
+                index: 0,
+                value: 0.0
+            })
+        );
         assert!(matches!(
             hurwitz_margin(&[1.0, f64::NAN]).failed,
             Some(Failure::Coefficient { index: 1, .. })
@@ -311,9 +352,35 @@ mod tests {
         };
         assert!((value + 1.0).abs() < 1e-15);
         assert_eq!(
-            Failure::Minor { order: 2, value: -1.0 }.to_string(),
+            Failure::Minor {
+                order: 2,
+                value: -1.0
+            }
+            .to_string(),
             "Hurwitz determinant Δ2 = -1e0 is not positive"
         );
+    }
+
+    #[test]
+    fn time_rescaling_leaves_the_computed_margin_unchanged() {
+        // Found by the property test: before the margin was computed for
+        // a0 = an = 1, rescaling time by 98.5 moved this η by 5e-9.
+        let a = [
+            1.496116579218924e-6,
+            3.623541348879563e-5,
+            0.007946179189082183,
+            0.019472860189267752,
+            0.028990317688619628,
+            0.012198125849653619,
+            0.0032399496695743497,
+            0.00034955827785428334,
+            2.7744280861506484e-5,
+        ];
+        let eta = hurwitz_margin(&a).eta;
+        let rescaled =
+            hurwitz_margin(&Poly::new(a.to_vec()).time_scale(98.50125997803201).coeffs).eta;
+        assert!((eta - 0.24795181704330727).abs() < 1e-12);
+        assert!((rescaled - eta).abs() < 1e-12, "{eta} became {rescaled}");
     }
 
     #[test]
@@ -350,7 +417,9 @@ mod tests {
         }
         assert_eq!(
             "zeta".parse::<MarginKind>(),
-            Err(StabilityError::UnknownMargin { name: "zeta".into() })
+            Err(StabilityError::UnknownMargin {
+                name: "zeta".into()
+            })
         );
     }
 }

@@ -181,10 +181,16 @@ mod tests {
     fn eval_complex_agrees_with_eval_and_finds_imaginary_roots() {
         let p = cubic();
         for x in [-3.0, -0.5, 0.0, 2.5] {
-            assert_eq!(p.eval_complex(Complex::new(x, 0.0)), Complex::new(p.eval(x), 0.0));
+            assert_eq!(
+                p.eval_complex(Complex::new(x, 0.0)),
+                Complex::new(p.eval(x), 0.0)
+            );
         }
         let oscillator = Poly::new(vec![1.0, 0.0, 1.0]);
-        assert_eq!(oscillator.eval_complex(Complex::i()), Complex::new(0.0, 0.0));
+        assert_eq!(
+            oscillator.eval_complex(Complex::i()),
+            Complex::new(0.0, 0.0)
+        );
     }
 
     #[test]
@@ -206,7 +212,10 @@ mod tests {
         for root in [1.75, -1.25, -2.25] {
             assert!(q.eval(root).abs() < 1e-12);
         }
-        assert_eq!(Poly::new(vec![1.0, 0.0, 0.0]).shift(1.0).coeffs, [1.0, -2.0, 1.0]);
+        assert_eq!(
+            Poly::new(vec![1.0, 0.0, 0.0]).shift(1.0).coeffs,
+            [1.0, -2.0, 1.0]
+        );
     }
 
     #[test]

@@ -167,8 +167,18 @@ fn balance(m: &mut DMatrix<f64>) {
         converged = true;
         for i in 0..n {
             let off_diagonal = |v: f64, k: usize| if k == i { 0.0 } else { v.abs() };
-            let column: f64 = m.column(i).iter().enumerate().map(|(k, &v)| off_diagonal(v, k)).sum();
-            let row: f64 = m.row(i).iter().enumerate().map(|(k, &v)| off_diagonal(v, k)).sum();
+            let column: f64 = m
+                .column(i)
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| off_diagonal(v, k))
+                .sum();
+            let row: f64 = m
+                .row(i)
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| off_diagonal(v, k))
+                .sum();
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -205,7 +215,9 @@ fn newton_polish(p: &Poly, slope: &Poly, mut z: Complex<f64>) -> Complex<f64> {
         }
         let candidate = z - value / derivative;
         let candidate_value = p.eval_complex(candidate);
-        if !(candidate_value.norm() < value.norm()) {
+        // Written so that a NaN residual also stops the polish.
+        let improved = candidate_value.norm() < value.norm();
+        if !improved {
             break;
         }
         z = candidate;
@@ -252,7 +264,8 @@ mod tests {
         let truth = [c(-1e-3, 0.0), c(-1.0, 0.0), c(-10.0, 1e7), c(-10.0, -1e7)];
         let p = Poly::from_roots(&truth).scale(1e-6);
         let magnitudes = p.coeffs.iter().map(|x| x.abs());
-        let span = magnitudes.clone().fold(0.0, f64::max) / magnitudes.fold(f64::INFINITY, f64::min);
+        let span =
+            magnitudes.clone().fold(0.0, f64::max) / magnitudes.fold(f64::INFINITY, f64::min);
         assert!(span > 1e13, "coefficients span {span:e}: {:?}", p.coeffs);
         // Sorted order: −1e-3, −1, then the pair.
         assert!(worst_relative_error(&values(&p.coeffs), &truth) < 1e-9);
@@ -295,7 +308,10 @@ mod tests {
             }
             let found = values(&Poly::from_roots(&truth).coeffs);
             truth.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
-            assert!(worst_relative_error(&found, &truth) < 1e-12, "degree {degree}: {found:?}");
+            assert!(
+                worst_relative_error(&found, &truth) < 1e-12,
+                "degree {degree}: {found:?}"
+            );
         }
     }
 
@@ -356,7 +372,10 @@ mod tests {
         assert_eq!(try_roots(&[0.0, 1.0]), Err(StabilityError::LeadingZero));
         assert_eq!(
             try_roots(&[1.0, f64::INFINITY]),
-            Err(StabilityError::NotFinite { index: 1, value: f64::INFINITY })
+            Err(StabilityError::NotFinite {
+                index: 1,
+                value: f64::INFINITY
+            })
         );
     }
 
@@ -366,12 +385,19 @@ mod tests {
         let plain = companion_matrix(&a);
         let mut balanced = plain.clone();
         balance(&mut balanced);
-        let spread = |m: &DMatrix<f64>| m.abs().max() / m.iter().filter(|v| **v != 0.0).map(|v| v.abs()).fold(f64::INFINITY, f64::min);
+        let spread = |m: &DMatrix<f64>| {
+            m.abs().max()
+                / m.iter()
+                    .filter(|v| **v != 0.0)
+                    .map(|v| v.abs())
+                    .fold(f64::INFINITY, f64::min)
+        };
         assert!(spread(&balanced) < 1e-3 * spread(&plain));
         // A diagonal similarity by powers of 2 is exact: same trace, same
         // characteristic polynomial up to rounding in the determinant.
         assert_eq!(balanced.trace(), plain.trace());
-        let relative = (balanced.determinant() - plain.determinant()).abs() / plain.determinant().abs();
+        let relative =
+            (balanced.determinant() - plain.determinant()).abs() / plain.determinant().abs();
         assert!(relative < 1e-12);
     }
 }

@@ -1,0 +1,145 @@
+//! Why a problem is infeasible, in words and in the problem's units: printed
+//! by the command line, and the `diagnosis.message` of `front.json`.
+
+use model::Mode;
+use optimizer::Diagnosis;
+use optimizer::problem::{Problem, Range};
+
+use crate::text::prose;
+
+/// The diagnosis as sentences, starting with `infeasible:`; names the mode,
+/// where in the envelope the best allowed wheel still fails, how far off it
+/// is and what would help.
+pub fn diagnosis_message(problem: &Problem, diagnosis: &Diagnosis) -> String {
+    match diagnosis.mode {
+        Mode::Longitudinal => longitudinal_floor(problem, diagnosis),
+        Mode::Lateral => lateral_shortfall(problem, diagnosis),
+    }
+}
+
+/// The longitudinal margin depends on the wheel only through `B' = Bb + C1`,
+/// so no spin can help; only longer cables do.
+fn longitudinal_floor(problem: &Problem, diagnosis: &Diagnosis) -> String {
+    let units = problem.system.units;
+    let ft = units.length();
+    let cables = range_in_words(&problem.envelope.cable_length, ft);
+    let plain_stability = diagnosis.required == 0.0;
+    let goal = if plain_stability {
+        "be stabilised".to_owned()
+    } else {
+        format!("reach the margin {}", prose(diagnosis.required))
+    };
+    let worst = &diagnosis.worst;
+    let mut message = format!(
+        "infeasible: the longitudinal mode cannot {goal} on cables of {cables}: \
+         no spin changes it (spin does not enter Eq. 3) and even the best allowed wheel \
+         reaches a worst-case margin of {} at D/W {}, cable {} {ft} (required ≥ {}).",
+        prose(diagnosis.best_margin),
+        prose(worst.drag_to_weight),
+        prose(worst.cable_length),
+        prose(diagnosis.required),
+    );
+    let per_drag: Vec<String> = diagnosis
+        .shortest_cables
+        .iter()
+        .map(|&(drag_to_weight, shortest)| {
+            let length = if shortest.is_infinite() || shortest.is_nan() {
+                "none".to_owned()
+            } else if shortest == 0.0 {
+                "any length".to_owned()
+            } else {
+                format!("{} {ft}", prose(shortest))
+            };
+            format!("{length} at D/W {}", prose(drag_to_weight))
+        })
+        .collect();
+    if !per_drag.is_empty() {
+        let what = if plain_stability {
+            "stable cable".to_owned()
+        } else {
+            format!("cable with margin ≥ {}", prose(diagnosis.required))
+        };
+        message.push_str(&format!(" The shortest {what} is {}.", and_list(&per_drag)));
+    }
+    message
+}
+
+/// Spin raises the lateral margin up to the tip-speed limit; the message
+/// names the best wheel so that the user sees which bound to relax.
+fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
+    let units = problem.system.units;
+    let wheel = &diagnosis.best_wheel;
+    let max_tip_speed = problem.wheel.max_tip_speed;
+    let spin = if (wheel.tip_speed() - max_tip_speed).abs() <= 1e-6 * max_tip_speed {
+        format!("{} rad/s at the tip-speed limit", prose(wheel.spin))
+    } else {
+        format!(
+            "{} rad/s, tip speed {} {}",
+            prose(wheel.spin),
+            prose(wheel.tip_speed()),
+            units.speed()
+        )
+    };
+    format!(
+        "infeasible: no allowed wheel reaches the lateral margin {}: the best worst-case \
+         margin is {} (wheel {} {}, radius {} {}, {spin}), at D/W {}, cable {} {}. \
+         Allow a heavier wheel, a larger radius or a higher tip speed, or fly longer cables.",
+        prose(diagnosis.required),
+        prose(diagnosis.best_margin),
+        prose(wheel.fraction * problem.system.load.weight),
+        units.force(),
+        prose(wheel.radius),
+        units.length(),
+        prose(diagnosis.worst.drag_to_weight),
+        prose(diagnosis.worst.cable_length),
+        units.length(),
+    )
+}
+
+/// `10–40 ft`, or `60 ft` for a single length.
+fn range_in_words(range: &Range, unit: &str) -> String {
+    if range.lo == range.hi {
+        format!("{} {unit}", prose(range.lo))
+    } else {
+        format!("{}–{} {unit}", prose(range.lo), prose(range.hi))
+    }
+}
+
+/// `a`, `a and b`, `a, b and c`.
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [only] => only.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::{container, lateral_diagnosis, longitudinal_diagnosis};
+
+    #[test]
+    fn longitudinal_message_names_the_floor_and_the_shortest_cables() {
+        let message = diagnosis_message(&container(), &longitudinal_diagnosis());
+        assert_eq!(
+            message,
+            "infeasible: the longitudinal mode cannot be stabilised on cables of 60–150 ft: \
+             no spin changes it (spin does not enter Eq. 3) and even the best allowed wheel \
+             reaches a worst-case margin of \u{2212}0.531 at D/W 0.03, cable 10 ft \
+             (required ≥ 0). The shortest stable cable is 51.6 ft at D/W 0.03 and none at D/W 0.1."
+        );
+    }
+
+    #[test]
+    fn lateral_message_names_the_best_wheel_and_what_to_relax() {
+        let message = diagnosis_message(&container(), &lateral_diagnosis());
+        assert_eq!(
+            message,
+            "infeasible: no allowed wheel reaches the lateral margin 0.01: the best worst-case \
+             margin is 0.004 (wheel 2000 lbf, radius 3.5 ft, 171 rad/s at the tip-speed limit), \
+             at D/W 0.03, cable 60 ft. Allow a heavier wheel, a larger radius or a higher tip \
+             speed, or fly longer cables."
+        );
+    }
+}

@@ -1,0 +1,117 @@
+//! Problems and solutions for the tests: the seed's container, and small
+//! hand-made fronts and diagnoses (the solver is too slow in debug builds).
+
+use std::path::Path;
+
+use model::{Mode, Wheel, WheelShape};
+use optimizer::envelope::EnvelopePoint;
+use optimizer::problem::Problem;
+use optimizer::{Active, Certificate, Diagnosis, FrontPoint, Solution, Status};
+
+pub(crate) fn container() -> Problem {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../problems/container-8x8x20.toml");
+    Problem::from_file(&path).unwrap()
+}
+
+/// A design whose weight, angular momentum and energy follow from the model.
+pub(crate) fn front_point(problem: &Problem, fraction: f64, spin: f64, active: Vec<Active>) -> FrontPoint {
+    let wheel = Wheel {
+        shape: WheelShape::Disk,
+        fraction,
+        radius: 3.5,
+        spin,
+    };
+    let mass = problem.system.mass(&wheel);
+    FrontPoint {
+        wheel,
+        wheel_weight: fraction * problem.system.load.weight,
+        angular_momentum: mass.h,
+        spin_energy: mass.spin_energy(),
+        certificate: Certificate {
+            lateral: EnvelopePoint {
+                value: 0.01,
+                drag_to_weight: 0.03,
+                cable_length: 60.0,
+            },
+            longitudinal: EnvelopePoint {
+                value: 0.2,
+                drag_to_weight: 0.1,
+                cable_length: 60.0,
+            },
+        },
+        active,
+    }
+}
+
+/// Three designs whose energies span about 1.3 decades, like the container's front.
+pub(crate) fn optimal(problem: &Problem) -> Solution {
+    Solution {
+        status: Status::Optimal,
+        points: vec![
+            front_point(
+                problem,
+                0.01,
+                600.0 / 3.5,
+                vec![Active::LateralMargin, Active::MaxRadius, Active::MaxTipSpeed],
+            ),
+            front_point(problem, 0.05, 30.0, vec![Active::LateralMargin, Active::MaxRadius]),
+            front_point(
+                problem,
+                0.2,
+                8.2,
+                vec![Active::LateralMargin, Active::MaxRadius, Active::MaxFraction],
+            ),
+        ],
+        margin_evaluations: 123_456,
+        seconds: 4.25,
+    }
+}
+
+pub(crate) fn infeasible(diagnosis: Diagnosis) -> Solution {
+    Solution {
+        status: Status::Infeasible(diagnosis),
+        points: Vec::new(),
+        margin_evaluations: 789,
+        seconds: 0.5,
+    }
+}
+
+pub(crate) fn longitudinal_diagnosis() -> Diagnosis {
+    Diagnosis {
+        mode: Mode::Longitudinal,
+        worst: EnvelopePoint {
+            value: -0.5312,
+            drag_to_weight: 0.03,
+            cable_length: 10.0,
+        },
+        best_margin: -0.5312,
+        required: 0.0,
+        best_wheel: Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.2,
+            radius: 3.5,
+            spin: 0.0,
+        },
+        shortest_cables: vec![(0.03, 51.62), (0.1, f64::INFINITY)],
+    }
+}
+
+pub(crate) fn lateral_diagnosis() -> Diagnosis {
+    Diagnosis {
+        mode: Mode::Lateral,
+        worst: EnvelopePoint {
+            value: 0.004,
+            drag_to_weight: 0.03,
+            cable_length: 60.0,
+        },
+        best_margin: 0.004,
+        required: 0.01,
+        best_wheel: Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.2,
+            radius: 3.5,
+            spin: 600.0 / 3.5,
+        },
+        shortest_cables: Vec::new(),
+    }
+}

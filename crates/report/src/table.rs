@@ -1,0 +1,184 @@
+//! The front as a fixed-width text table for the terminal, with units in
+//! the header, and a one-line summary of the solve.
+
+use optimizer::problem::Problem;
+use optimizer::{FrontPoint, Solution, Status};
+
+use crate::diagnosis::diagnosis_message;
+use crate::text::{significant, wrap};
+
+/// Significant digits in the table: enough to tell neighbouring points
+/// apart; the files keep full precision.
+const TABLE_DIGITS: u32 = 4;
+/// Width a diagnosis is wrapped to.
+const MESSAGE_WIDTH: usize = 100;
+/// Spaces between columns.
+const GAP: &str = "  ";
+
+/// A numeric column: its header and how to read it off a point.
+struct Column {
+    header: String,
+    value: fn(&FrontPoint) -> f64,
+}
+
+fn columns(problem: &Problem) -> Vec<Column> {
+    let units = problem.system.units;
+    let column = |header: String, value: fn(&FrontPoint) -> f64| Column { header, value };
+    vec![
+        column(format!("W1 [{}]", units.force()), |p| p.wheel_weight),
+        column("w".to_owned(), |p| p.wheel.fraction),
+        column(format!("r [{}]", units.length()), |p| p.wheel.radius),
+        column("ω1 [rad/s]".to_owned(), |p| p.wheel.spin),
+        column(format!("tip [{}]", units.speed()), |p| p.wheel.tip_speed()),
+        column(format!("E [{}]", units.energy()), |p| p.spin_energy),
+        column("lateral margin".to_owned(), |p| p.certificate.lateral.value),
+        column("at D/W".to_owned(), |p| {
+            p.certificate.lateral.drag_to_weight
+        }),
+        column(format!("l [{}]", units.length()), |p| {
+            p.certificate.lateral.cable_length
+        }),
+    ]
+}
+
+/// The front as a table (or the diagnosis, when infeasible), a line naming
+/// the problem above it and the solver summary below it; ends with a newline.
+pub fn front_table(problem: &Problem, solution: &Solution) -> String {
+    let mut out = format!("{} ({})\n", problem.name, problem.system.units.name());
+    match &solution.status {
+        Status::Optimal => out.push_str(&points_table(problem, &solution.points)),
+        Status::Infeasible(diagnosis) => {
+            for line in wrap(&diagnosis_message(problem, diagnosis), MESSAGE_WIDTH) {
+                out.push_str(&line);
+                out.push('\n');
+            }
+        }
+    }
+    out.push_str(&summary(solution));
+    out.push('\n');
+    out
+}
+
+fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
+    let columns = columns(problem);
+    let cells: Vec<Vec<String>> = points
+        .iter()
+        .map(|point| {
+            columns
+                .iter()
+                .map(|column| significant((column.value)(point), TABLE_DIGITS))
+                .collect()
+        })
+        .collect();
+    // Widths in characters, not bytes: the headers hold `ω` and `·`.
+    let widths: Vec<usize> = columns
+        .iter()
+        .enumerate()
+        .map(|(k, column)| {
+            cells
+                .iter()
+                .map(|row| row[k].chars().count())
+                .chain([column.header.chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |numbers: Vec<&str>, active: &str| {
+        let aligned: Vec<String> = numbers
+            .iter()
+            .zip(&widths)
+            .map(|(text, &width)| format!("{text:>width$}"))
+            .collect();
+        format!("{}{GAP}{active}", aligned.join(GAP))
+            .trim_end()
+            .to_owned()
+            + "\n"
+    };
+    let mut table = line(
+        columns.iter().map(|column| column.header.as_str()).collect(),
+        "active",
+    );
+    for (point, row) in points.iter().zip(&cells) {
+        let active: Vec<&str> = point.active.iter().map(|active| active.name()).collect();
+        table.push_str(&line(
+            row.iter().map(String::as_str).collect(),
+            &active.join(", "),
+        ));
+    }
+    table
+}
+
+/// `3 Pareto points · solver 4.25 s · 123456 margin evaluations`.
+fn summary(solution: &Solution) -> String {
+    let outcome = match solution.status {
+        Status::Optimal if solution.points.len() == 1 => "1 Pareto point".to_owned(),
+        Status::Optimal => format!("{} Pareto points", solution.points.len()),
+        Status::Infeasible(_) => "infeasible".to_owned(),
+    };
+    format!(
+        "{outcome} · solver {} s · {} margin evaluations",
+        significant(solution.seconds, 3),
+        solution.margin_evaluations
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::{container, infeasible, lateral_diagnosis, optimal};
+
+    #[test]
+    fn table_has_units_in_the_header_and_one_line_per_point() {
+        let problem = container();
+        let solution = optimal(&problem);
+        let table = front_table(&problem, &solution);
+        let lines: Vec<&str> = table.lines().collect();
+        assert_eq!(lines[0], "8x8x20 ft container, single-point suspension (imperial)");
+        for header in [
+            "W1 [lbf]",
+            "r [ft]",
+            "ω1 [rad/s]",
+            "tip [ft/s]",
+            "E [ft·lbf]",
+            "lateral margin",
+            "at D/W",
+            "l [ft]",
+            "active",
+        ] {
+            assert!(lines[1].contains(header), "{header} missing from {}", lines[1]);
+        }
+        assert_eq!(lines.len(), 2 + solution.points.len() + 1);
+        assert!(lines[2].ends_with("lateral_margin, max_radius, max_tip_speed"));
+        assert_eq!(
+            lines.last().unwrap(),
+            &"3 Pareto points · solver 4.25 s · 123456 margin evaluations"
+        );
+    }
+
+    #[test]
+    fn columns_line_up() {
+        let problem = container();
+        let table = front_table(&problem, &optimal(&problem));
+        let lines: Vec<&str> = table.lines().collect();
+        // Every right-aligned column ends where the energy header ends.
+        let end_of_energy = |line: &str| {
+            let prefix: String = line.chars().take(column_end(lines[1], "E [ft·lbf]")).collect();
+            prefix.ends_with(|c: char| c.is_ascii_digit() || c == ']')
+        };
+        assert!(lines[1..=4].iter().all(|line| end_of_energy(line)), "{table}");
+    }
+
+    fn column_end(header: &str, name: &str) -> usize {
+        let start = header.find(name).unwrap();
+        header[..start].chars().count() + name.chars().count()
+    }
+
+    #[test]
+    fn infeasible_table_gives_the_diagnosis() {
+        let problem = container();
+        let table = front_table(&problem, &infeasible(lateral_diagnosis()));
+        assert!(table.contains("infeasible: no allowed wheel reaches the lateral margin 0.01"));
+        assert!(table.lines().all(|line| line.chars().count() <= MESSAGE_WIDTH));
+        assert!(table.ends_with("infeasible · solver 0.5 s · 789 margin evaluations\n"));
+    }
+}
