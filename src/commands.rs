@@ -8,7 +8,6 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use model::{Mode, Wheel};
-use optimizer::cable::stable_cable_lengths;
 use optimizer::check::{CheckReport, ModeCheck, check_design};
 use optimizer::envelope::GridSize;
 use optimizer::problem::Problem;
@@ -16,7 +15,9 @@ use optimizer::{SolveSettings, Status};
 use report::curves::CurveRow;
 use serde_json::json;
 
-use crate::cli::{CheckArgs, Cli, Command, CurvesArgs, ModesArgs, RequiredWheelArgs, SolveArgs, WheelArgs};
+use crate::cli::{
+    CheckArgs, Cli, Command, CurvesArgs, ModesArgs, RequiredWheelArgs, SolveArgs, WheelArgs,
+};
 
 /// How a command that ran to the end turned out.
 pub enum Outcome {
@@ -52,7 +53,9 @@ fn load(path: &Path) -> Result<Problem> {
 /// `out/<problem file stem>` unless `--out` says otherwise.
 fn out_dir(out: &Option<PathBuf>, problem: &Path) -> PathBuf {
     out.clone().unwrap_or_else(|| {
-        let stem = problem.file_stem().map_or_else(|| "problem".into(), |s| s.to_os_string());
+        let stem = problem
+            .file_stem()
+            .map_or_else(|| "problem".into(), |s| s.to_os_string());
         Path::new("out").join(stem)
     })
 }
@@ -60,7 +63,10 @@ fn out_dir(out: &Option<PathBuf>, problem: &Path) -> PathBuf {
 /// Writes rendered files into `dir`, all or none.
 fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let files: Vec<(PathBuf, Vec<u8>)> = files.into_iter().map(|(name, bytes)| (dir.join(name), bytes)).collect();
+    let files: Vec<(PathBuf, Vec<u8>)> = files
+        .into_iter()
+        .map(|(name, bytes)| (dir.join(name), bytes))
+        .collect();
     report::atomic::write_all_or_nothing(&files)?;
     Ok(files.into_iter().map(|(path, _)| path).collect())
 }
@@ -84,7 +90,12 @@ fn wheel_from(problem: &Problem, fraction: f64, radius: f64, spin: f64) -> Resul
     if !(spin.is_finite() && spin >= 0.0) {
         bail!("--spin: {spin} is out of range; expected a spin rate >= 0 rad/s");
     }
-    Ok(Wheel { shape: problem.wheel.shape, fraction, radius, spin })
+    Ok(Wheel {
+        shape: problem.wheel.shape,
+        fraction,
+        radius,
+        spin,
+    })
 }
 
 fn optional_wheel(problem: &Problem, args: &WheelArgs) -> Result<Option<Wheel>> {
@@ -162,13 +173,18 @@ fn solve(args: SolveArgs) -> Result<Outcome> {
     }
     let dir = out_dir(&args.out, &args.problem);
     let progress = Progress::new(args.quiet);
-    let solution = optimizer::solve(&problem, &settings, &|done, total| progress.update(done, total))?;
+    let solution = optimizer::solve(&problem, &settings, &|done, total| {
+        progress.update(done, total)
+    })?;
     progress.finish();
 
     let files = vec![
         ("front.json", report::front::front_json(&problem, &solution)),
         ("front.csv", report::front::front_csv(&solution)),
-        ("front.svg", report::plot::front_svg(&problem, &solution)?.into_bytes()),
+        (
+            "front.svg",
+            report::plot::front_svg(&problem, &solution)?.into_bytes(),
+        ),
     ];
     let written = write_outputs(&dir, files)?;
     match &solution.status {
@@ -220,7 +236,11 @@ fn check(args: CheckArgs) -> Result<Outcome> {
     } else {
         print!("{}", check_text(&problem, &wheel, &report));
     }
-    Ok(if report.pass() { Outcome::Success } else { Outcome::Negative })
+    Ok(if report.pass() {
+        Outcome::Success
+    } else {
+        Outcome::Negative
+    })
 }
 
 fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> String {
@@ -279,11 +299,7 @@ fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> String 
 fn curve_rows(problem: &Problem, wheel: &Wheel, deltas: &[f64]) -> Vec<CurveRow> {
     deltas
         .iter()
-        .map(|&delta| CurveRow {
-            drag_to_weight: delta,
-            lateral: stable_cable_lengths(&problem.system, wheel, Mode::Lateral, delta, 0.0),
-            longitudinal: stable_cable_lengths(&problem.system, wheel, Mode::Longitudinal, delta, 0.0),
-        })
+        .map(|&delta| CurveRow::compute(&problem.system, wheel, delta))
         .collect()
 }
 
@@ -291,12 +307,21 @@ fn curves(args: CurvesArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
     if args.points < 2 {
-        bail!("--points: {} is out of range; expected at least 2", args.points);
+        bail!(
+            "--points: {} is out of range; expected at least 2",
+            args.points
+        );
     }
     let range = &problem.envelope.drag_to_weight;
     let n = args.points;
     let deltas: Vec<f64> = (0..n)
-        .map(|i| if i + 1 == n { range.hi } else { range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64 })
+        .map(|i| {
+            if i + 1 == n {
+                range.hi
+            } else {
+                range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64
+            }
+        })
         .collect();
     let bare = curve_rows(&problem, &Wheel::none(), &deltas);
     let with_wheel = wheel.map(|w| curve_rows(&problem, &w, &deltas));
@@ -314,7 +339,10 @@ fn curves(args: CurvesArgs) -> Result<Outcome> {
     let svg = report::curves::curves_svg(&problem, &bare, with_wheel.as_deref(), label.as_deref())?;
     print!("{}", String::from_utf8_lossy(&csv));
     let dir = out_dir(&args.out, &args.problem);
-    for path in write_outputs(&dir, vec![("curves.csv", csv), ("curves.svg", svg.into_bytes())])? {
+    for path in write_outputs(
+        &dir,
+        vec![("curves.csv", csv), ("curves.svg", svg.into_bytes())],
+    )? {
         eprintln!("wrote {}", path.display());
     }
     Ok(Outcome::Success)
@@ -345,8 +373,17 @@ fn modes(args: ModesArgs) -> Result<Outcome> {
         let a = model::quartic(mode, &mass, &flight, cable);
         let margin = stability::margin::hurwitz_margin(&a);
         println!();
-        println!("{} quartic (seed Eq. {}): {:?}", mode.name(), if mode == Mode::Lateral { 4 } else { 3 }, a);
-        let verdict = if margin.eta > 0.0 { "stable" } else { "UNSTABLE" };
+        println!(
+            "{} quartic (seed Eq. {}): {:?}",
+            mode.name(),
+            if mode == Mode::Lateral { 4 } else { 3 },
+            a
+        );
+        let verdict = if margin.eta > 0.0 {
+            "stable"
+        } else {
+            "UNSTABLE"
+        };
         match &margin.failed {
             Some(failure) => println!("  hurwitz margin η = {} ({verdict}: {failure})", margin.eta),
             None => println!("  hurwitz margin η = {:.6} ({verdict})", margin.eta),
@@ -356,11 +393,19 @@ fn modes(args: ModesArgs) -> Result<Outcome> {
             stability::margin::decay_rate(&a),
             stability::margin::min_damping(&a)
         );
-        println!("  {:>26}  {:>9}  {:>12}  {:>10}", "root λ [1/s]", "damping ζ", "ωn [rad/s]", "period [s]");
+        println!(
+            "  {:>26}  {:>9}  {:>12}  {:>10}",
+            "root λ [1/s]", "damping ζ", "ωn [rad/s]", "period [s]"
+        );
         for root in stability::roots::try_roots(&a)? {
             let value = format!("{:+.6} {:+.6}i", root.value.re, root.value.im);
-            let period = root.period.map_or_else(|| "—".to_string(), |p| format!("{p:.4}"));
-            println!("  {value:>26}  {:>9.5}  {:>12.6}  {period:>10}", root.damping_ratio, root.natural_frequency);
+            let period = root
+                .period
+                .map_or_else(|| "—".to_string(), |p| format!("{p:.4}"));
+            println!(
+                "  {value:>26}  {:>9.5}  {:>12.6}  {period:>10}",
+                root.damping_ratio, root.natural_frequency
+            );
         }
     }
     Ok(Outcome::Success)

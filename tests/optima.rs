@@ -7,14 +7,21 @@
 use model::{FlightCondition, Mode, SlungLoad, Wheel};
 use optimizer::envelope::GridSize;
 use optimizer::problem::Problem;
-use optimizer::{SolveSettings, Solution, Status, solve};
+use optimizer::{Solution, SolveSettings, Status, solve};
 use stability::quartic_eta;
 
-const EXAMPLES: [&str; 2] = ["problems/container-8x8x20.toml", "problems/container-si.toml"];
+const EXAMPLES: [&str; 2] = [
+    "problems/container-8x8x20.toml",
+    "problems/container-si.toml",
+];
 
 fn example(path: &str) -> Problem {
-    Problem::from_file(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).as_path())
-        .expect("shipped example parses")
+    Problem::from_file(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(path)
+            .as_path(),
+    )
+    .expect("shipped example parses")
 }
 
 fn solved(problem: &Problem) -> Solution {
@@ -29,7 +36,9 @@ fn hurwitz(req: &optimizer::problem::MarginRequirement) -> f64 {
 }
 
 fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect()
+    (0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+        .collect()
 }
 
 /// Brute-force worst case of a mode's η over the envelope: a grid, then
@@ -37,8 +46,12 @@ fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 fn worst_eta(problem: &Problem, wheel: &Wheel, mode: Mode) -> f64 {
     let system = &problem.system;
     let mass = system.mass(wheel);
-    let eta = |delta: f64, l: f64| quartic_eta(&model::quartic(mode, &mass, &system.flight(delta), l));
-    let (mut d, mut l) = (problem.envelope.drag_to_weight, problem.envelope.cable_length);
+    let eta =
+        |delta: f64, l: f64| quartic_eta(&model::quartic(mode, &mass, &system.flight(delta), l));
+    let (mut d, mut l) = (
+        problem.envelope.drag_to_weight,
+        problem.envelope.cable_length,
+    );
     let mut best = f64::INFINITY;
     for _ in 0..3 {
         let (ds, ls) = (linspace(d.lo, d.hi, 25), linspace(l.lo, l.hi, 25));
@@ -68,7 +81,12 @@ fn brute_force_energy(problem: &Problem, fraction: f64) -> f64 {
     let c_lat = hurwitz(&problem.stability.lateral);
     let c_lon = hurwitz(&problem.stability.longitudinal);
     let bounds = &problem.wheel;
-    let wheel = |r: f64, spin: f64| Wheel { shape: bounds.shape, fraction, radius: r, spin };
+    let wheel = |r: f64, spin: f64| Wheel {
+        shape: bounds.shape,
+        fraction,
+        radius: r,
+        spin,
+    };
     let energy_at = |r: f64| -> f64 {
         if worst_eta(problem, &wheel(r, 0.0), Mode::Longitudinal) < c_lon {
             return f64::INFINITY;
@@ -80,7 +98,9 @@ fn brute_force_energy(problem: &Problem, fraction: f64) -> f64 {
             return 0.0;
         }
         // The lowest feasible spin of a log scan brackets the cheapest one.
-        let scan: Vec<f64> = (0..=120).map(|k| max_spin * 10f64.powf(-6.0 + 6.0 * k as f64 / 120.0)).collect();
+        let scan: Vec<f64> = (0..=120)
+            .map(|k| max_spin * 10f64.powf(-6.0 + 6.0 * k as f64 / 120.0))
+            .collect();
         let Some(k) = scan.iter().position(|&s| ok(s)) else {
             return f64::INFINITY;
         };
@@ -93,8 +113,13 @@ fn brute_force_energy(problem: &Problem, fraction: f64) -> f64 {
     };
     let radii = linspace(bounds.radius.lo, bounds.radius.hi, 21);
     let energies: Vec<f64> = radii.iter().map(|&r| energy_at(r)).collect();
-    let k = (0..radii.len()).min_by(|&a, &b| energies[a].total_cmp(&energies[b])).unwrap();
-    let (mut a, mut b) = (radii[k.saturating_sub(1)], radii[(k + 1).min(radii.len() - 1)]);
+    let k = (0..radii.len())
+        .min_by(|&a, &b| energies[a].total_cmp(&energies[b]))
+        .unwrap();
+    let (mut a, mut b) = (
+        radii[k.saturating_sub(1)],
+        radii[(k + 1).min(radii.len() - 1)],
+    );
     let mut best = energies[k];
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
     while b - a > 1e-9 * b {
@@ -139,8 +164,16 @@ fn every_front_point_is_stable_on_a_grid_ten_times_denser_than_the_solver() {
         let solution = solved(&problem);
         let c_lat = hurwitz(&problem.stability.lateral);
         let c_lon = hurwitz(&problem.stability.longitudinal);
-        let ds = linspace(problem.envelope.drag_to_weight.lo, problem.envelope.drag_to_weight.hi, dense.drag_to_weight);
-        let ls = linspace(problem.envelope.cable_length.lo, problem.envelope.cable_length.hi, dense.cable_length);
+        let ds = linspace(
+            problem.envelope.drag_to_weight.lo,
+            problem.envelope.drag_to_weight.hi,
+            dense.drag_to_weight,
+        );
+        let ls = linspace(
+            problem.envelope.cable_length.lo,
+            problem.envelope.cable_length.hi,
+            dense.cable_length,
+        );
         for point in &solution.points {
             let mass = problem.system.mass(&point.wheel);
             for &delta in &ds {
@@ -150,18 +183,34 @@ fn every_front_point_is_stable_on_a_grid_ten_times_denser_than_the_solver() {
                     let lon = model::longitudinal_quartic(&mass, &flight, l);
                     // Eq. (5) itself: every coefficient positive and Δ3 > 0 …
                     for a in [lat, lon] {
-                        assert!(a.iter().all(|&x| x > 0.0), "{path} W1 {}: {a:?}", point.wheel_weight);
+                        assert!(
+                            a.iter().all(|&x| x > 0.0),
+                            "{path} W1 {}: {a:?}",
+                            point.wheel_weight
+                        );
                         assert!(a[3] * (a[1] * a[2] - a[0] * a[3]) - a[1] * a[1] * a[4] > 0.0);
                     }
                     // … and the required margins, to rounding (1e-12 of η ≤ 1).
-                    assert!(quartic_eta(&lat) >= c_lat - 1e-12, "{path} W1 {} at ({delta}, {l})", point.wheel_weight);
-                    assert!(quartic_eta(&lon) >= c_lon - 1e-12, "{path} W1 {} at ({delta}, {l})", point.wheel_weight);
+                    assert!(
+                        quartic_eta(&lat) >= c_lat - 1e-12,
+                        "{path} W1 {} at ({delta}, {l})",
+                        point.wheel_weight
+                    );
+                    assert!(
+                        quartic_eta(&lon) >= c_lon - 1e-12,
+                        "{path} W1 {} at ({delta}, {l})",
+                        point.wheel_weight
+                    );
                 }
             }
             // The certificate's worst case is no higher than what the grid saw.
             let cert = point.certificate.lateral;
             let seen = worst_eta(&problem, &point.wheel, Mode::Lateral);
-            assert!(cert.value <= seen + 1e-12, "{path}: certificate {} above brute force {seen}", cert.value);
+            assert!(
+                cert.value <= seen + 1e-12,
+                "{path}: certificate {} above brute force {seen}",
+                cert.value
+            );
         }
     }
 }
@@ -177,7 +226,9 @@ fn closed_form_lengths(system: &SlungLoad, wheel: &Wheel, flight: &FlightConditi
     let lateral = secant * (-aero.cy_beta) * (mass.c_yaw / mass.m)
         / (aero.reference_length * aero.cn_beta * delta
             - aero.cy_beta * mass.h * mass.h / (mass.a_roll * weight));
-    let longitudinal = (mass.b_pitch / mass.m) * secant * ((aero.cl_alpha + aero.cd) * delta * delta + 2.0 * aero.cd)
+    let longitudinal = (mass.b_pitch / mass.m)
+        * secant
+        * ((aero.cl_alpha + aero.cd) * delta * delta + 2.0 * aero.cd)
         / (-aero.reference_length * aero.cm_alpha * delta * (delta * delta + 2.0));
     (lateral, longitudinal)
 }
@@ -188,16 +239,29 @@ fn the_seeds_closed_forms_agree_that_every_front_point_is_stable() {
         let problem = example(path);
         let aero = &problem.system.aero;
         // Where the closed forms apply (DESIGN §2).
-        assert!(-aero.cy_beta > aero.cd && aero.cn_beta > 0.0 && aero.cl_alpha > 0.0 && aero.cm_alpha < 0.0);
+        assert!(
+            -aero.cy_beta > aero.cd
+                && aero.cn_beta > 0.0
+                && aero.cl_alpha > 0.0
+                && aero.cm_alpha < 0.0
+        );
         let solution = solved(&problem);
         let d = problem.envelope.drag_to_weight;
         for point in &solution.points {
             for delta in linspace(d.lo, d.hi, 201) {
                 let flight = problem.system.flight(delta);
-                let (lateral, longitudinal) = closed_form_lengths(&problem.system, &point.wheel, &flight);
+                let (lateral, longitudinal) =
+                    closed_form_lengths(&problem.system, &point.wheel, &flight);
                 let shortest = problem.envelope.cable_length.lo;
-                assert!(lateral < shortest, "{path} W1 {}: lateral needs {lateral} at D/W {delta}", point.wheel_weight);
-                assert!(longitudinal < shortest, "{path}: longitudinal needs {longitudinal} at D/W {delta}");
+                assert!(
+                    lateral < shortest,
+                    "{path} W1 {}: lateral needs {lateral} at D/W {delta}",
+                    point.wheel_weight
+                );
+                assert!(
+                    longitudinal < shortest,
+                    "{path}: longitudinal needs {longitudinal} at D/W {delta}"
+                );
             }
         }
     }
@@ -216,10 +280,16 @@ fn the_front_runs_from_the_lightest_feasible_wheel_to_the_heaviest_allowed() {
         // Lighter by 1e-6 (relative) is infeasible for every radius and spin
         // the brute force tries; the lightest itself is feasible.
         assert!(brute_force_energy(&problem, lightest).is_finite());
-        assert!(brute_force_energy(&problem, lightest * (1.0 - 1e-6)).is_infinite(), "{path}");
+        assert!(
+            brute_force_energy(&problem, lightest * (1.0 - 1e-6)).is_infinite(),
+            "{path}"
+        );
         // Non-dominated: heavier wheels need strictly less energy.
         for pair in points.windows(2) {
-            assert!(pair[1].wheel_weight > pair[0].wheel_weight && pair[1].spin_energy < pair[0].spin_energy);
+            assert!(
+                pair[1].wheel_weight > pair[0].wheel_weight
+                    && pair[1].spin_energy < pair[0].spin_energy
+            );
         }
         // Bounds respected.
         for p in points {
@@ -238,18 +308,33 @@ fn certificates_are_confirmed_on_the_dense_grid() {
     let grid = GridSize::default();
     for p in &solution.points {
         let mass = problem.system.mass(&p.wheel);
-        let coarse = linspace(problem.envelope.drag_to_weight.lo, problem.envelope.drag_to_weight.hi, grid.drag_to_weight)
+        let coarse = linspace(
+            problem.envelope.drag_to_weight.lo,
+            problem.envelope.drag_to_weight.hi,
+            grid.drag_to_weight,
+        )
+        .into_iter()
+        .flat_map(|delta| {
+            let flight = problem.system.flight(delta);
+            linspace(
+                problem.envelope.cable_length.lo,
+                problem.envelope.cable_length.hi,
+                grid.cable_length,
+            )
             .into_iter()
-            .flat_map(|delta| {
-                let flight = problem.system.flight(delta);
-                linspace(problem.envelope.cable_length.lo, problem.envelope.cable_length.hi, grid.cable_length)
-                    .into_iter()
-                    .map(move |l| quartic_eta(&model::lateral_quartic(&mass, &flight, l)))
-            })
-            .fold(f64::INFINITY, f64::min);
+            .map(move |l| quartic_eta(&model::lateral_quartic(&mass, &flight, l)))
+        })
+        .fold(f64::INFINITY, f64::min);
         assert!(p.certificate.lateral.value <= coarse + 1e-15);
         let at = p.certificate.lateral;
-        let recomputed = quartic_eta(&model::lateral_quartic(&mass, &problem.system.flight(at.drag_to_weight), at.cable_length));
-        assert_eq!(recomputed, at.value, "the certificate names where its margin occurs");
+        let recomputed = quartic_eta(&model::lateral_quartic(
+            &mass,
+            &problem.system.flight(at.drag_to_weight),
+            at.cable_length,
+        ));
+        assert_eq!(
+            recomputed, at.value,
+            "the certificate names where its margin occurs"
+        );
     }
 }

@@ -73,7 +73,14 @@ pub fn longitudinal_matrix(mass: &MassProperties, flight: &FlightCondition, l: f
     let (xw, zu, mu, z0) = (0.0, 0.0, 0.0, 0.0);
     PolyMatrix {
         rows: vec![
-            vec![linear(m, -f.xu), k(-xw), k(-a / l), k(-z0), k(-f.x0 / a), k(0.0)],
+            vec![
+                linear(m, -f.xu),
+                k(-xw),
+                k(-a / l),
+                k(-z0),
+                k(-f.x0 / a),
+                k(0.0),
+            ],
             vec![
                 k(-zu),
                 linear(m, -f.zw),
@@ -82,7 +89,14 @@ pub fn longitudinal_matrix(mass: &MassProperties, flight: &FlightCondition, l: f
                 k(0.0),
                 k(-f.x0 / a),
             ],
-            vec![k(mu), k(f.mw), k(0.0), quadratic(-mass.b_pitch), k(0.0), k(0.0)],
+            vec![
+                k(mu),
+                k(f.mw),
+                k(0.0),
+                quadratic(-mass.b_pitch),
+                k(0.0),
+                k(0.0),
+            ],
             vec![k(-1.0), k(0.0), k(0.0), k(0.0), linear(1.0, 0.0), k(0.0)],
             vec![k(0.0), k(-1.0), k(0.0), k(f.u0), k(0.0), linear(1.0, 0.0)],
             vec![k(0.0), k(0.0), k(0.0), k(0.0), k(-a), k(h)],
@@ -100,7 +114,12 @@ pub fn lateral_matrix(mass: &MassProperties, flight: &FlightCondition, l: f64) -
     let h = mass.h;
     PolyMatrix {
         rows: vec![
-            vec![linear(m, -f.yv), linear(m * f.u0, -f.x0), k(z0), k(-f.x0 / a)],
+            vec![
+                linear(m, -f.yv),
+                linear(m * f.u0, -f.x0),
+                k(z0),
+                k(-f.x0 / a),
+            ],
             vec![k(-lv), linear(-h, 0.0), quadratic(mass.a_roll), k(0.0)],
             vec![k(-f.nv), quadratic(mass.c_yaw), linear(h, 0.0), k(0.0)],
             vec![k(-1.0), k(-f.u0), k(0.0), linear(1.0, 0.0)],

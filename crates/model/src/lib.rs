@@ -35,4 +35,6 @@ pub mod quartic;
 pub mod system;
 
 pub use quartic::{Mode, lateral_quartic, longitudinal_quartic, quartic};
-pub use system::{Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape};
+pub use system::{
+    Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape,
+};

@@ -99,7 +99,11 @@ pub fn stable_cable_lengths(
     let mut prev_ok = margin.excess(from) > 0.0;
     let mut open_at = prev_ok.then_some(0.0);
     for i in 1..=steps {
-        let l = if i == steps { to } else { from * ratio.powi(i as i32) };
+        let l = if i == steps {
+            to
+        } else {
+            from * ratio.powi(i as i32)
+        };
         let ok = margin.excess(l) > 0.0;
         if ok != prev_ok {
             let crossing = crossing(&margin, prev_l, l);

@@ -156,7 +156,11 @@ impl<F: EnvelopeFn> CostFunction for InRect<'_, '_, F> {
 /// The searches compare values; a lone `−∞` would stall them, and such a
 /// point is kept by the grid scan anyway.
 fn finite_for_search(v: f64) -> f64 {
-    if v.is_nan() { f64::MAX } else { v.max(-f64::MAX) }
+    if v.is_nan() {
+        f64::MAX
+    } else {
+        v.max(-f64::MAX)
+    }
 }
 
 fn linspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> + Clone {
@@ -170,7 +174,11 @@ fn linspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> + Clone {
 }
 
 fn lower(a: EnvelopePoint, b: EnvelopePoint) -> EnvelopePoint {
-    if b.value < a.value || a.value.is_nan() { b } else { a }
+    if b.value < a.value || a.value.is_nan() {
+        b
+    } else {
+        a
+    }
 }
 
 /// The smallest value of `f` over the continuous envelope: grid, then the
@@ -216,11 +224,16 @@ pub fn minimize_certified<F: EnvelopeFn>(
 }
 
 /// Grid scan plus refinement of the lowest local minima.
-fn search<F: EnvelopeFn>(counted: &Counted<F>, envelope: &Envelope, grid: GridSize) -> EnvelopePoint {
+fn search<F: EnvelopeFn>(
+    counted: &Counted<F>,
+    envelope: &Envelope,
+    grid: GridSize,
+) -> EnvelopePoint {
     let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
     let deltas: Vec<f64> =
         linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
-    let cables: Vec<f64> = linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
+    let cables: Vec<f64> =
+        linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
     let row = |&delta: &f64| -> Vec<f64> {
         let flight = counted.system.flight(delta);
         cables.iter().map(|&l| (counted.f)(&flight, l)).collect()
@@ -329,7 +342,8 @@ fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64)) -> Option<
         return None;
     }
     let scale = lo.abs().max(hi.abs());
-    let solver = BrentOpt::new(lo, hi).set_tolerance(POSITION_TOLERANCE, POSITION_TOLERANCE * scale);
+    let solver =
+        BrentOpt::new(lo, hi).set_tolerance(POSITION_TOLERANCE, POSITION_TOLERANCE * scale);
     let result = Executor::new(line, solver)
         .configure(|state| state.max_iters(100))
         .run()
@@ -337,7 +351,11 @@ fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64)) -> Option<
     result.state.best_param
 }
 
-fn nelder_mead<F: EnvelopeFn>(counted: &Counted<F>, rect: Rect, from: EnvelopePoint) -> EnvelopePoint {
+fn nelder_mead<F: EnvelopeFn>(
+    counted: &Counted<F>,
+    rect: Rect,
+    from: EnvelopePoint,
+) -> EnvelopePoint {
     let (x0, y0) = (from.drag_to_weight, from.cable_length);
     let dx = 0.25 * (rect.delta.1 - rect.delta.0);
     let dy = 0.25 * (rect.cable.1 - rect.cable.0);

@@ -4,12 +4,14 @@
 //! finds the Pareto front between wheel weight and spin energy.
 #![warn(missing_docs)]
 
-pub mod error;
-pub mod problem;
 pub mod cable;
 pub mod check;
 pub mod envelope;
+pub mod error;
+pub mod problem;
 pub mod solver;
 pub mod spin;
 
-pub use solver::{Active, Certificate, Diagnosis, FrontPoint, Solution, SolveSettings, Status, solve};
+pub use solver::{
+    Active, Certificate, Diagnosis, FrontPoint, Solution, SolveSettings, Status, solve,
+};

@@ -47,7 +47,7 @@ impl Default for SolveSettings {
             points: 30,
             grid: GridSize::default(),
             radius_scan: 17,
-            weight_tolerance: 1e-7,
+            weight_tolerance: 1e-10,
         }
     }
 }
@@ -459,7 +459,11 @@ impl<'a> Sizing<'a> {
             type Output = f64;
             fn cost(&self, r: &f64) -> Result<f64, argmin::core::Error> {
                 let v = (self.objective)(&self.sizing.at_radius(self.scope, self.fraction, *r));
-                Ok(if v.is_nan() { f64::MAX } else { v.clamp(-f64::MAX, f64::MAX) })
+                Ok(if v.is_nan() {
+                    f64::MAX
+                } else {
+                    v.clamp(-f64::MAX, f64::MAX)
+                })
             }
         }
         let solver = BrentOpt::new(lo, hi).set_tolerance(1e-10, 1e-12 * hi);
@@ -531,7 +535,10 @@ impl<'a> Sizing<'a> {
         };
         // Each side of the best scan point: Brent inside the feasible part,
         // and the feasibility boundary itself when the side is infeasible.
-        for side in [best.checked_sub(1), Some(best + 1).filter(|&k| k < scan.len())] {
+        for side in [
+            best.checked_sub(1),
+            Some(best + 1).filter(|&k| k < scan.len()),
+        ] {
             let Some(k) = side else { continue };
             let (near, far) = (scan[best].radius, scan[k].radius);
             let far = if scan[k].feasible() {
@@ -543,7 +550,11 @@ impl<'a> Sizing<'a> {
             };
             let (lo, hi) = if near < far { (near, far) } else { (far, near) };
             if let Some(d) = self.brent_on_radius(scope, fraction, lo, hi, |d| {
-                if d.feasible() { d.energy } else { f64::INFINITY }
+                if d.feasible() {
+                    d.energy
+                } else {
+                    f64::INFINITY
+                }
             }) {
                 consider(d);
             }
@@ -552,10 +563,14 @@ impl<'a> Sizing<'a> {
     }
 
     /// Checks a design found within a subset of the envelope against the
-    /// whole envelope: `Ok` with the true design when the subset's answer
-    /// stands, `Err` with the true design when the subset missed a
-    /// critical point (now added to `set`).
-    fn verify(&self, set: &mut Vec<CriticalPoint>, fraction: f64, found: &AtRadius) -> Result<AtRadius, AtRadius> {
+    /// whole envelope: the true design when the subset's answer stands,
+    /// `None` when the subset missed a critical point (now added to `set`).
+    fn verify(
+        &self,
+        set: &mut Vec<CriticalPoint>,
+        fraction: f64,
+        found: &AtRadius,
+    ) -> Option<AtRadius> {
         let mut truth = self.at_radius(Scope::Envelope, fraction, found.radius);
         // Both are values at points of the envelope, so the larger lower end
         // is the better estimate of its supremum.
@@ -563,7 +578,7 @@ impl<'a> Sizing<'a> {
         truth.energy = truth.energy.max(found.energy);
         let stands = truth.feasible() && truth.s <= found.s * (1.0 + 1e-12);
         let added = self.learn(set, &truth);
-        if stands || !added { Ok(truth) } else { Err(truth) }
+        (stands || !added).then_some(truth)
     }
 
     /// The minimum-energy design at weight fraction `w` over the whole
@@ -576,9 +591,8 @@ impl<'a> Sizing<'a> {
     ) -> Option<AtRadius> {
         for _ in 0..EXCHANGE_ROUNDS {
             let found = self.min_energy(Scope::Points(set), fraction, hint)?;
-            match self.verify(set, fraction, &found) {
-                Ok(truth) => return truth.feasible().then_some(truth),
-                Err(_) => continue,
+            if let Some(truth) = self.verify(set, fraction, &found) {
+                return truth.feasible().then_some(truth);
             }
         }
         self.min_energy(Scope::Envelope, fraction, hint)
@@ -592,7 +606,7 @@ impl<'a> Sizing<'a> {
             if !found.feasible() {
                 return false;
             }
-            if let Ok(truth) = self.verify(set, fraction, &found) {
+            if let Some(truth) = self.verify(set, fraction, &found) {
                 return truth.feasible();
             }
         }
@@ -617,13 +631,17 @@ impl<'a> Sizing<'a> {
     fn front_point(&self, fraction: f64, design: &AtRadius) -> FrontPoint {
         let bounds = &self.problem.wheel;
         let h = (design.s * design.mass.a_roll).sqrt();
-        let spin = if design.mass.c1 > 0.0 { h / design.mass.c1 } else { 0.0 };
+        let spin = if design.mass.c1 > 0.0 {
+            h / design.mass.c1
+        } else {
+            0.0
+        };
         let wheel = self.wheel(fraction, design.radius, spin);
         let certificate = Certificate {
             lateral: self.certified(Mode::Lateral, &wheel),
             longitudinal: self.certified(Mode::Longitudinal, &wheel),
         };
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-300);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(b.abs()).max(1e-300);
         let mut active = Vec::new();
         if design.s > 0.0 {
             active.push(Active::LateralMargin);
@@ -719,8 +737,9 @@ impl<'a> Sizing<'a> {
     }
 
     /// The largest lateral worst-case margin over spins up to the tip-speed
-    /// limit at `(w, r)`: golden-section search, valid because the worst case
-    /// over the envelope is quasi-concave in spin.
+    /// limit at `(w, r)`: a scan of spins, then golden-section search on the
+    /// best bracket. (Quasi-concavity in spin is proven only for margins
+    /// ≥ 0, and a diagnosis may be about negative ones, so it is not assumed.)
     fn best_lateral_at(&self, fraction: f64, radius: f64) -> (EnvelopePoint, Wheel) {
         let max_spin = self.problem.wheel.max_tip_speed / radius;
         let worst_at = |spin: f64| {
@@ -731,10 +750,18 @@ impl<'a> Sizing<'a> {
             });
             (point, wheel)
         };
+        const SCAN: usize = 24;
+        let spins: Vec<f64> = (0..=SCAN)
+            .map(|k| max_spin * k as f64 / SCAN as f64)
+            .collect();
+        let scan: Vec<_> = spins.iter().map(|&spin| worst_at(spin)).collect();
+        let k = (0..scan.len())
+            .max_by(|&a, &b| scan[a].0.value.total_cmp(&scan[b].0.value))
+            .expect("spins scanned");
+        let mut best = scan[k];
         let ratio = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut a, mut b) = (0.0, max_spin);
-        let mut best = worst_at(max_spin);
-        for _ in 0..60 {
+        let (mut a, mut b) = (spins[k.saturating_sub(1)], spins[(k + 1).min(SCAN)]);
+        while b - a > 1e-9 * max_spin {
             let x1 = b - ratio * (b - a);
             let x2 = a + ratio * (b - a);
             let (f1, f2) = (worst_at(x1), worst_at(x2));
@@ -747,9 +774,6 @@ impl<'a> Sizing<'a> {
                 a = x1;
             } else {
                 b = x2;
-            }
-            if b - a <= 1e-9 * max_spin {
-                break;
             }
         }
         best

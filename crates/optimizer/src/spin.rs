@@ -41,12 +41,17 @@ impl SpinInterval {
 
 /// The interval of `s = H²/A'` meeting `η_lat ≥ c` at one point of the
 /// envelope, for the inertias in `mass` (its `h` is ignored).
+///
+/// # Panics
+/// If `c < 0`: below zero the margin's superlevel set is not one interval.
+#[track_caller]
 pub fn lateral_spin_interval(
     mass: &MassProperties,
     flight: &FlightCondition,
     cable_length: f64,
     c: f64,
 ) -> SpinInterval {
+    assert!(c >= 0.0, "a margin requirement is at least 0, not {c}");
     let (b, d) = lateral_quartic_split(mass, flight, cable_length);
     let (a0, a1) = (b[0], b[1]);
     // A side force that does not oppose sideslip (CYβ ≥ 0) makes a1 ≤ 0:
@@ -88,7 +93,16 @@ pub fn lateral_spin_interval(
             (r1.min(r2), r1.max(r2))
         }
     };
-    let lo = root_lo.max(positive_from);
+    // Where a coefficient's positivity decides, the end is open (that
+    // coefficient is 0 there: with Cnβ < 0, a4 = 0 is a root at λ = 0), so
+    // step just inside it.
+    let lo = if root_lo > positive_from {
+        root_lo
+    } else if positive_from > 0.0 {
+        positive_from * (1.0 + 1e-12)
+    } else {
+        positive_from
+    };
     if lo > root_hi {
         return SpinInterval::EMPTY;
     }

@@ -141,7 +141,10 @@ mod tests {
         // The parent of the new target is a file: the temporary cannot be created.
         let under_a_file = earlier.join("front.csv");
         let error = write_atomically(&under_a_file, b"new").unwrap_err();
-        assert!(error.to_string().contains("front.json/front.csv"), "{error}");
+        assert!(
+            error.to_string().contains("front.json/front.csv"),
+            "{error}"
+        );
         assert_eq!(fs::read(&earlier).unwrap(), b"earlier");
         assert_eq!(folder_listing(dir.path()), ["front.json"]);
     }

@@ -8,13 +8,28 @@ use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::{Active, Certificate, Diagnosis, FrontPoint, Solution, Status};
 
-pub(crate) fn container() -> Problem {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../problems/container-8x8x20.toml");
+fn problem_file(name: &str) -> Problem {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../problems")
+        .join(name);
     Problem::from_file(&path).unwrap()
 }
 
+pub(crate) fn container() -> Problem {
+    problem_file("container-8x8x20.toml")
+}
+
+pub(crate) fn container_si() -> Problem {
+    problem_file("container-si.toml")
+}
+
 /// A design whose weight, angular momentum and energy follow from the model.
-pub(crate) fn front_point(problem: &Problem, fraction: f64, spin: f64, active: Vec<Active>) -> FrontPoint {
+pub(crate) fn front_point(
+    problem: &Problem,
+    fraction: f64,
+    spin: f64,
+    active: Vec<Active>,
+) -> FrontPoint {
     let wheel = Wheel {
         shape: WheelShape::Disk,
         fraction,
@@ -52,14 +67,27 @@ pub(crate) fn optimal(problem: &Problem) -> Solution {
                 problem,
                 0.01,
                 600.0 / 3.5,
-                vec![Active::LateralMargin, Active::MaxRadius, Active::MaxTipSpeed],
+                vec![
+                    Active::LateralMargin,
+                    Active::MaxRadius,
+                    Active::MaxTipSpeed,
+                ],
             ),
-            front_point(problem, 0.05, 30.0, vec![Active::LateralMargin, Active::MaxRadius]),
+            front_point(
+                problem,
+                0.05,
+                30.0,
+                vec![Active::LateralMargin, Active::MaxRadius],
+            ),
             front_point(
                 problem,
                 0.2,
                 8.2,
-                vec![Active::LateralMargin, Active::MaxRadius, Active::MaxFraction],
+                vec![
+                    Active::LateralMargin,
+                    Active::MaxRadius,
+                    Active::MaxFraction,
+                ],
             ),
         ],
         margin_evaluations: 123_456,

@@ -7,7 +7,7 @@ use optimizer::problem::Problem;
 use optimizer::{Diagnosis, FrontPoint, Solution, Status};
 use serde::Serialize;
 
-use crate::diagnosis::diagnosis_message;
+pub use crate::diagnosis::diagnosis_message;
 
 /// The columns of `front.csv`, in order.
 pub const FRONT_CSV_HEADER: &str = "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,\
@@ -180,7 +180,9 @@ impl DiagnosisRecord {
 pub fn front_json(problem: &Problem, solution: &Solution) -> Vec<u8> {
     let (status, diagnosis) = match &solution.status {
         Status::Optimal => ("optimal", None),
-        Status::Infeasible(diagnosis) => ("infeasible", Some(DiagnosisRecord::new(problem, diagnosis))),
+        Status::Infeasible(diagnosis) => {
+            ("infeasible", Some(DiagnosisRecord::new(problem, diagnosis)))
+        }
     };
     let file = FrontFile {
         problem: &problem.name,
@@ -260,7 +262,9 @@ pub fn front_csv(solution: &Solution) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fixtures::{container, infeasible, lateral_diagnosis, longitudinal_diagnosis, optimal};
+    use crate::fixtures::{
+        container, container_si, infeasible, lateral_diagnosis, longitudinal_diagnosis, optimal,
+    };
     use serde_json::Value;
     use std::collections::BTreeSet;
 
@@ -295,7 +299,10 @@ mod tests {
         assert_eq!(json["problem"], problem.name.as_str());
         assert_eq!(json["units"], "imperial");
         assert_eq!(json["status"], "optimal");
-        assert_eq!(keys(&json["solver"]), set(&["seconds", "margin_evaluations"]));
+        assert_eq!(
+            keys(&json["solver"]),
+            set(&["seconds", "margin_evaluations"])
+        );
         assert_eq!(json["solver"]["margin_evaluations"], 123_456);
 
         let points = json["points"].as_array().unwrap();
@@ -328,13 +335,29 @@ mod tests {
     }
 
     #[test]
+    fn si_problems_say_si_units() {
+        let problem = container_si();
+        let json = parse(&front_json(&problem, &optimal(&problem)));
+        assert_eq!(json["units"], "si");
+        assert_eq!(json["units_of"]["wheel_weight"], "N");
+        assert_eq!(json["units_of"]["spin_energy"], "J");
+        assert_eq!(json["units_of"]["cable_length"], "m");
+    }
+
+    #[test]
     fn json_numbers_keep_full_precision() {
         let problem = container();
         let solution = optimal(&problem);
         let json = parse(&front_json(&problem, &solution));
         let first = &solution.points[0];
-        assert_eq!(json["points"][0]["spin_energy"].as_f64(), Some(first.spin_energy));
-        assert_eq!(json["points"][0]["spin_rate"].as_f64(), Some(first.wheel.spin));
+        assert_eq!(
+            json["points"][0]["spin_energy"].as_f64(),
+            Some(first.spin_energy)
+        );
+        assert_eq!(
+            json["points"][0]["spin_rate"].as_f64(),
+            Some(first.wheel.spin)
+        );
         assert_eq!(
             json["points"][0]["tip_speed"].as_f64(),
             Some(first.wheel.tip_speed())
@@ -347,7 +370,15 @@ mod tests {
         let json = parse(&front_json(&problem, &infeasible(longitudinal_diagnosis())));
         assert_eq!(
             keys(&json),
-            set(&["problem", "units", "status", "points", "diagnosis", "solver", "units_of"])
+            set(&[
+                "problem",
+                "units",
+                "status",
+                "points",
+                "diagnosis",
+                "solver",
+                "units_of"
+            ])
         );
         assert_eq!(json["status"], "infeasible");
         assert_eq!(json["points"], serde_json::json!([]));
@@ -368,10 +399,21 @@ mod tests {
         );
         assert_eq!(diagnosis["mode"], "longitudinal");
         assert_eq!(diagnosis["margin"], -0.5312);
-        assert!(diagnosis["message"].as_str().unwrap().starts_with("infeasible: the longitudinal"));
+        assert!(
+            diagnosis["message"]
+                .as_str()
+                .unwrap()
+                .starts_with("infeasible: the longitudinal")
+        );
         assert_eq!(
             keys(&diagnosis["best_wheel"]),
-            set(&["wheel_fraction", "wheel_weight", "radius", "spin_rate", "tip_speed"])
+            set(&[
+                "wheel_fraction",
+                "wheel_weight",
+                "radius",
+                "spin_rate",
+                "tip_speed"
+            ])
         );
         assert_eq!(diagnosis["best_wheel"]["wheel_weight"], 2000.0);
         assert_eq!(
@@ -408,7 +450,13 @@ mod tests {
         let mut reader = csv::Reader::from_reader(csv.as_bytes());
         let rows: Vec<Vec<f64>> = reader
             .records()
-            .map(|record| record.unwrap().iter().map(|field| field.parse().unwrap()).collect())
+            .map(|record| {
+                record
+                    .unwrap()
+                    .iter()
+                    .map(|field| field.parse().unwrap())
+                    .collect()
+            })
             .collect();
         assert_eq!(rows[0][0], solution.points[0].wheel_weight);
         assert_eq!(rows[0][6], solution.points[0].spin_energy);
@@ -418,6 +466,9 @@ mod tests {
     #[test]
     fn infeasible_csv_is_only_the_header() {
         let csv = front_csv(&infeasible(lateral_diagnosis()));
-        assert_eq!(String::from_utf8(csv).unwrap(), format!("{FRONT_CSV_HEADER}\n"));
+        assert_eq!(
+            String::from_utf8(csv).unwrap(),
+            format!("{FRONT_CSV_HEADER}\n")
+        );
     }
 }

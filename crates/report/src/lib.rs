@@ -28,20 +28,22 @@
 //! assert_eq!(json["units_of"]["spin_energy"], "ft·lbf");
 //!
 //! let out = tempfile::tempdir().unwrap();
-//! slungwheel_report::write_front(out.path(), &problem, &solution).unwrap();
+//! let files = vec![
+//!     (out.path().join("front.json"), slungwheel_report::front_json(&problem, &solution)),
+//!     (out.path().join("front.csv"), slungwheel_report::front_csv(&solution)),
+//!     (out.path().join("front.svg"), slungwheel_report::front_svg(&problem, &solution)?.into_bytes()),
+//! ];
+//! slungwheel_report::write_all_or_nothing(&files)?;
 //! assert!(out.path().join("front.svg").exists());
+//! # Ok::<(), slungwheel_report::ReportError>(())
 //! ```
 #![warn(missing_docs)]
 
-use std::path::{Path, PathBuf};
-
-use model::Wheel;
-use optimizer::Solution;
-use optimizer::problem::Problem;
+use std::path::PathBuf;
 
 pub mod atomic;
 pub mod curves;
-pub mod diagnosis;
+mod diagnosis;
 pub mod front;
 pub mod plot;
 pub mod table;
@@ -52,8 +54,7 @@ mod fixtures;
 
 pub use atomic::{write_all_or_nothing, write_atomically};
 pub use curves::{CurveRow, curves_csv, curves_svg};
-pub use diagnosis::diagnosis_message;
-pub use front::{front_csv, front_json};
+pub use front::{diagnosis_message, front_csv, front_json};
 pub use plot::front_svg;
 pub use table::front_table;
 
@@ -61,10 +62,10 @@ pub use table::front_table;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ReportError {
-    /// A file or folder could not be written.
+    /// A file could not be written.
     #[error("cannot write {}: {source}", path.display())]
     Io {
-        /// The file or folder that was to be written.
+        /// The file that was to be written.
         path: PathBuf,
         /// What the operating system said.
         source: std::io::Error,
@@ -80,51 +81,4 @@ impl<E: std::error::Error + Send + Sync> From<plotters::drawing::DrawingAreaErro
     fn from(error: plotters::drawing::DrawingAreaErrorKind<E>) -> Self {
         ReportError::Plot(error.to_string())
     }
-}
-
-/// Writes `front.json`, `front.csv` and `front.svg` into `dir` (created if
-/// missing), all or none of them, and returns their paths.
-pub fn write_front(
-    dir: &Path,
-    problem: &Problem,
-    solution: &Solution,
-) -> Result<Vec<PathBuf>, ReportError> {
-    let files = vec![
-        (dir.join("front.json"), front_json(problem, solution)),
-        (dir.join("front.csv"), front_csv(solution)),
-        (
-            dir.join("front.svg"),
-            front_svg(problem, solution)?.into_bytes(),
-        ),
-    ];
-    write_into(dir, files)
-}
-
-/// Writes `curves.csv` (for the given wheel, or without a wheel when there
-/// is none) and `curves.svg` (both) into `dir` (created if missing), all or
-/// none of them, and returns their paths.
-pub fn write_curves(
-    dir: &Path,
-    problem: &Problem,
-    without_wheel: &[CurveRow],
-    with_wheel: Option<(&Wheel, &[CurveRow])>,
-) -> Result<Vec<PathBuf>, ReportError> {
-    let tabulated = with_wheel.map_or(without_wheel, |(_, rows)| rows);
-    let files = vec![
-        (dir.join("curves.csv"), curves_csv(tabulated)),
-        (
-            dir.join("curves.svg"),
-            curves_svg(problem, without_wheel, with_wheel)?.into_bytes(),
-        ),
-    ];
-    write_into(dir, files)
-}
-
-fn write_into(dir: &Path, files: Vec<(PathBuf, Vec<u8>)>) -> Result<Vec<PathBuf>, ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io {
-        path: dir.to_owned(),
-        source,
-    })?;
-    write_all_or_nothing(&files)?;
-    Ok(files.into_iter().map(|(path, _)| path).collect())
 }

@@ -15,6 +15,17 @@ const MESSAGE_WIDTH: usize = 100;
 /// Spaces between columns.
 const GAP: &str = "  ";
 
+/// `TABLE_DIGITS` significant digits, but whole numbers keep every digit:
+/// `279729`, not `279700`, which would look exact.
+fn table_number(x: f64) -> String {
+    let whole = 10f64.powi(TABLE_DIGITS as i32 - 1)..1e9;
+    if whole.contains(&x.abs()) {
+        format!("{x:.0}")
+    } else {
+        significant(x, TABLE_DIGITS)
+    }
+}
+
 /// A numeric column: its header and how to read it off a point.
 struct Column {
     header: String,
@@ -66,7 +77,7 @@ fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
         .map(|point| {
             columns
                 .iter()
-                .map(|column| significant((column.value)(point), TABLE_DIGITS))
+                .map(|column| table_number((column.value)(point)))
                 .collect()
         })
         .collect();
@@ -95,7 +106,10 @@ fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
             + "\n"
     };
     let mut table = line(
-        columns.iter().map(|column| column.header.as_str()).collect(),
+        columns
+            .iter()
+            .map(|column| column.header.as_str())
+            .collect(),
         "active",
     );
     for (point, row) in points.iter().zip(&cells) {
@@ -133,7 +147,10 @@ mod tests {
         let solution = optimal(&problem);
         let table = front_table(&problem, &solution);
         let lines: Vec<&str> = table.lines().collect();
-        assert_eq!(lines[0], "8x8x20 ft container, single-point suspension (imperial)");
+        assert_eq!(
+            lines[0],
+            "8x8x20 ft container, single-point suspension (imperial)"
+        );
         for header in [
             "W1 [lbf]",
             "r [ft]",
@@ -145,7 +162,11 @@ mod tests {
             "l [ft]",
             "active",
         ] {
-            assert!(lines[1].contains(header), "{header} missing from {}", lines[1]);
+            assert!(
+                lines[1].contains(header),
+                "{header} missing from {}",
+                lines[1]
+            );
         }
         assert_eq!(lines.len(), 2 + solution.points.len() + 1);
         assert!(lines[2].ends_with("lateral_margin, max_radius, max_tip_speed"));
@@ -156,21 +177,30 @@ mod tests {
     }
 
     #[test]
-    fn columns_line_up() {
-        let problem = container();
-        let table = front_table(&problem, &optimal(&problem));
-        let lines: Vec<&str> = table.lines().collect();
-        // Every right-aligned column ends where the energy header ends.
-        let end_of_energy = |line: &str| {
-            let prefix: String = line.chars().take(column_end(lines[1], "E [ft·lbf]")).collect();
-            prefix.ends_with(|c: char| c.is_ascii_digit() || c == ']')
-        };
-        assert!(lines[1..=4].iter().all(|line| end_of_energy(line)), "{table}");
+    fn table_numbers_keep_whole_digits() {
+        assert_eq!(table_number(279_728.97), "279729");
+        assert_eq!(table_number(-1234.5), "-1234");
+        assert_eq!(table_number(171.428), "171.4");
+        assert_eq!(table_number(0.012345), "0.01235");
+        assert_eq!(table_number(2.5e12), "2.500e12");
     }
 
-    fn column_end(header: &str, name: &str) -> usize {
-        let start = header.find(name).unwrap();
-        header[..start].chars().count() + name.chars().count()
+    #[test]
+    fn numbers_are_right_aligned_under_their_headers() {
+        let problem = container();
+        let table = front_table(&problem, &optimal(&problem));
+        let lines: Vec<Vec<char>> = table.lines().map(|line| line.chars().collect()).collect();
+        let header: String = lines[1].iter().collect();
+        for name in ["W1 [lbf]", "E [ft·lbf]", "l [ft]"] {
+            let start = header[..header.find(name).unwrap()].chars().count();
+            let end = start + name.chars().count();
+            for line in &lines[2..5] {
+                assert!(
+                    line[end - 1].is_ascii_digit() && line[end] == ' ',
+                    "{name}:\n{table}"
+                );
+            }
+        }
     }
 
     #[test]
@@ -178,7 +208,11 @@ mod tests {
         let problem = container();
         let table = front_table(&problem, &infeasible(lateral_diagnosis()));
         assert!(table.contains("infeasible: no allowed wheel reaches the lateral margin 0.01"));
-        assert!(table.lines().all(|line| line.chars().count() <= MESSAGE_WIDTH));
+        assert!(
+            table
+                .lines()
+                .all(|line| line.chars().count() <= MESSAGE_WIDTH)
+        );
         assert!(table.ends_with("infeasible · solver 0.5 s · 789 margin evaluations\n"));
     }
 }

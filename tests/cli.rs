@@ -1,0 +1,608 @@
+//! End-to-end tests of the command line: exit codes, the files `solve`
+//! writes (read back as JSON and CSV), infeasible problems, `check`,
+//! `curves` and `modes`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use model::{Mode, Wheel, WheelShape};
+use optimizer::problem::Problem;
+use stability::quartic_eta;
+
+const EXAMPLE: &str = "problems/container-8x8x20.toml";
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn example_text() -> String {
+    std::fs::read_to_string(root().join(EXAMPLE)).expect("example exists")
+}
+
+/// A fresh empty folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("slungwheel-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The example with `from` replaced by `to` (which must occur once), written to `dir`.
+fn edited_example(dir: &Path, from: &str, to: &str) -> PathBuf {
+    let text = example_text();
+    assert_eq!(
+        text.matches(from).count(),
+        1,
+        "{from:?} occurs once in the example"
+    );
+    let path = dir.join("problem.toml");
+    std::fs::write(&path, text.replace(from, to)).unwrap();
+    path
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_slungwheel"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("binary runs")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn keys(value: &serde_json::Value) -> Vec<String> {
+    let mut k: Vec<String> = value.as_object().unwrap().keys().cloned().collect();
+    k.sort();
+    k
+}
+
+fn contains_all(have: &[String], want: &[&str]) -> bool {
+    want.iter().all(|w| have.iter().any(|h| h == w))
+}
+
+#[test]
+fn solve_writes_a_front_that_reads_back_the_same_from_json_and_csv() {
+    let dir = scratch("solve");
+    let out = run(&["solve", EXAMPLE, "--out", dir.to_str().unwrap(), "--quiet"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+
+    let doc = json(&dir.join("front.json"));
+    assert!(contains_all(
+        &keys(&doc),
+        &["problem", "units", "status", "points", "solver"]
+    ));
+    assert_eq!(doc["status"], "optimal");
+    assert_eq!(doc["units"], "imperial");
+    let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
+    assert_eq!(doc["problem"], problem.name.as_str());
+    let points = doc["points"].as_array().unwrap();
+    assert_eq!(points.len(), problem.front.points);
+    for p in points {
+        assert!(contains_all(
+            &keys(p),
+            &[
+                "wheel_weight",
+                "wheel_fraction",
+                "radius",
+                "spin_rate",
+                "tip_speed",
+                "angular_momentum",
+                "spin_energy",
+                "lateral",
+                "longitudinal",
+                "active"
+            ]
+        ));
+        for mode in ["lateral", "longitudinal"] {
+            assert!(contains_all(
+                &keys(&p[mode]),
+                &["margin", "drag_to_weight", "cable_length"]
+            ));
+        }
+    }
+    assert!(doc["solver"]["margin_evaluations"].as_u64().unwrap() > 0);
+
+    let mut csv = csv::Reader::from_path(dir.join("front.csv")).unwrap();
+    let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(
+        header.join(","),
+        "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,angular_momentum,spin_energy,\
+         lateral_margin,lateral_drag_to_weight,lateral_cable_length,longitudinal_margin,\
+         longitudinal_drag_to_weight,longitudinal_cable_length"
+    );
+    let rows: Vec<csv::StringRecord> = csv.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), points.len());
+    for (row, p) in rows.iter().zip(points) {
+        let num = |k: usize| row[k].parse::<f64>().unwrap();
+        let same = |a: f64, b: &serde_json::Value| {
+            (a - b.as_f64().unwrap()).abs() <= 1e-12 * a.abs().max(1.0)
+        };
+        assert!(same(num(0), &p["wheel_weight"]));
+        assert!(same(num(3), &p["spin_rate"]));
+        assert!(same(num(6), &p["spin_energy"]));
+        assert!(same(num(7), &p["lateral"]["margin"]));
+        assert!(same(num(10), &p["longitudinal"]["margin"]));
+        // The file's numbers are consistent with the physics they name.
+        let wheel = Wheel {
+            shape: problem.wheel.shape,
+            fraction: num(1),
+            radius: num(2),
+            spin: num(3),
+        };
+        let mass = problem.system.mass(&wheel);
+        assert!((mass.spin_energy() - num(6)).abs() <= 1e-9 * num(6));
+        assert!((wheel.tip_speed() - num(4)).abs() <= 1e-9 * num(4));
+        assert!((mass.h - num(5)).abs() <= 1e-9 * num(5));
+        let at = |k: usize| {
+            let flight = problem.system.flight(num(k + 1));
+            quartic_eta(&model::lateral_quartic(&mass, &flight, num(k + 2)))
+        };
+        assert!(
+            (at(7) - num(7)).abs() <= 1e-12,
+            "the certificate's point has the certificate's margin"
+        );
+    }
+    let svg = std::fs::read_to_string(dir.join("front.svg")).unwrap();
+    assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
+    assert!(svg.contains("lbf"));
+    // No temporary left behind.
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    let mut sorted = names.clone();
+    sorted.sort();
+    assert_eq!(sorted, ["front.csv", "front.json", "front.svg"]);
+}
+
+#[test]
+fn solve_prints_a_table_with_units_unless_quiet() {
+    let dir = scratch("table");
+    let out = run(&[
+        "solve",
+        EXAMPLE,
+        "--out",
+        dir.to_str().unwrap(),
+        "--points",
+        "5",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("lbf") && text.contains("ft·lbf") && text.contains("rad/s"),
+        "{text}"
+    );
+    assert_eq!(
+        json(&dir.join("front.json"))["points"]
+            .as_array()
+            .unwrap()
+            .len(),
+        5
+    );
+    let quiet = run(&[
+        "solve",
+        EXAMPLE,
+        "--out",
+        dir.to_str().unwrap(),
+        "--points",
+        "5",
+        "--quiet",
+    ]);
+    assert_eq!(quiet.status.code(), Some(0));
+    assert!(stdout(&quiet).trim().is_empty());
+}
+
+/// DESIGN §2's longitudinal closed form, the test's own oracle.
+fn longitudinal_floor(problem: &Problem, wheel: &Wheel, delta: f64) -> f64 {
+    let a = &problem.system.aero;
+    let mass = problem.system.mass(wheel);
+    (mass.b_pitch / mass.m)
+        * (1.0 + delta * delta).sqrt()
+        * ((a.cl_alpha + a.cd) * delta * delta + 2.0 * a.cd)
+        / (-a.reference_length * a.cm_alpha * delta * (delta * delta + 2.0))
+}
+
+#[test]
+fn cables_below_the_longitudinal_floor_are_diagnosed_with_the_shortest_stable_cable() {
+    let dir = scratch("floor");
+    let problem_path = edited_example(
+        &dir,
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [10.0, 40.0]",
+    );
+    let out_dir = dir.join("out");
+    let out = run(&[
+        "solve",
+        problem_path.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stdout(&out).contains("longitudinal"), "{}", stdout(&out));
+
+    let doc = json(&out_dir.join("front.json"));
+    assert_eq!(doc["status"], "infeasible");
+    assert!(doc["points"].as_array().unwrap().is_empty());
+    let diagnosis = &doc["diagnosis"];
+    assert_eq!(diagnosis["mode"], "longitudinal");
+    assert!(diagnosis["best_margin"].as_f64().unwrap() < 0.0);
+    let problem = Problem::from_file(&problem_path).unwrap();
+    let wheel = &diagnosis["best_wheel"];
+    let best = Wheel {
+        shape: problem.wheel.shape,
+        fraction: wheel["wheel_fraction"].as_f64().unwrap(),
+        radius: wheel["radius"].as_f64().unwrap(),
+        spin: 0.0,
+    };
+    let shortest = diagnosis["shortest_cable"].as_array().unwrap();
+    assert_eq!(shortest.len(), 2);
+    for entry in shortest {
+        let delta = entry["drag_to_weight"].as_f64().unwrap();
+        let cable = entry["cable_length"].as_f64().unwrap();
+        let expected = longitudinal_floor(&problem, &best, delta);
+        assert!(
+            (cable - expected).abs() <= 1e-9 * expected,
+            "{cable} vs {expected} at D/W {delta}"
+        );
+        // Above the range flown: that is why no wheel helps.
+        assert!(cable > 40.0);
+    }
+    // No allowed wheel lowers the floor below the range: the smallest B'
+    // over the bounds' corners still needs a longer cable at D/W 0.03.
+    let b = &problem.wheel;
+    for w in [b.weight_fraction.lo, b.weight_fraction.hi] {
+        for r in [b.radius.lo, b.radius.hi] {
+            let wheel = Wheel {
+                shape: b.shape,
+                fraction: w,
+                radius: r,
+                spin: 0.0,
+            };
+            assert!(
+                longitudinal_floor(&problem, &wheel, problem.envelope.drag_to_weight.lo) > 40.0
+            );
+        }
+    }
+}
+
+/// Brute-force best lateral worst-case margin over a grid of allowed
+/// wheels, each mode's worst case taken on an envelope grid.
+fn brute_force_best_lateral(problem: &Problem) -> f64 {
+    let b = &problem.wheel;
+    let env = &problem.envelope;
+    let mut best = f64::NEG_INFINITY;
+    for i in 0..=4 {
+        let w =
+            b.weight_fraction.lo + (b.weight_fraction.hi - b.weight_fraction.lo) * i as f64 / 4.0;
+        for j in 0..=6 {
+            let r = b.radius.lo + (b.radius.hi - b.radius.lo) * j as f64 / 6.0;
+            for k in 0..=40 {
+                let spin = b.max_tip_speed / r * k as f64 / 40.0;
+                let mass = problem.system.mass(&Wheel {
+                    shape: b.shape,
+                    fraction: w,
+                    radius: r,
+                    spin,
+                });
+                let mut worst = f64::INFINITY;
+                for a in 0..=10 {
+                    let delta = env.drag_to_weight.lo
+                        + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 10.0;
+                    let flight = problem.system.flight(delta);
+                    for c in 0..=10 {
+                        let l = env.cable_length.lo
+                            + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 10.0;
+                        worst = worst.min(quartic_eta(&model::lateral_quartic(&mass, &flight, l)));
+                    }
+                }
+                best = best.max(worst);
+            }
+        }
+    }
+    best
+}
+
+#[test]
+fn a_lateral_margin_no_allowed_wheel_reaches_is_diagnosed_with_the_best_margin() {
+    let dir = scratch("lateral");
+    let path = edited_example(
+        &dir,
+        "weight_fraction = [0.002, 0.2]",
+        "weight_fraction = [0.002, 0.01]",
+    );
+    let problem = Problem::from_file(&path).unwrap();
+    let reachable = brute_force_best_lateral(&problem);
+    assert!(
+        reachable < 0.01,
+        "the test needs an unreachable margin, brute force reaches {reachable}"
+    );
+
+    let out_dir = dir.join("out");
+    let out = run(&[
+        "solve",
+        path.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let doc = json(&out_dir.join("front.json"));
+    assert_eq!(doc["status"], "infeasible");
+    let diagnosis = &doc["diagnosis"];
+    assert_eq!(diagnosis["mode"], "lateral");
+    let best = diagnosis["best_margin"].as_f64().unwrap();
+    // The solver's best is at least the brute force's and still short.
+    assert!(
+        best >= reachable - 1e-9 && best < 0.01,
+        "best {best}, brute force {reachable}"
+    );
+    assert!(stdout(&out).contains("lateral"));
+}
+
+#[test]
+fn a_failed_solve_leaves_an_earlier_result_untouched() {
+    let dir = scratch("keep");
+    let out_dir = dir.join("out");
+    let ok = run(&[
+        "solve",
+        EXAMPLE,
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+        "--points",
+        "4",
+    ]);
+    assert_eq!(ok.status.code(), Some(0));
+    let before: Vec<Vec<u8>> = ["front.json", "front.csv", "front.svg"]
+        .iter()
+        .map(|f| std::fs::read(out_dir.join(f)).unwrap())
+        .collect();
+    let bad = edited_example(&dir, "weight = 10000.0", "weight = -1.0");
+    let failed = run(&[
+        "solve",
+        bad.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(failed.status.code(), Some(2));
+    assert!(
+        stderr(&failed).contains("load.weight"),
+        "{}",
+        stderr(&failed)
+    );
+    let after: Vec<Vec<u8>> = ["front.json", "front.csv", "front.svg"]
+        .iter()
+        .map(|f| std::fs::read(out_dir.join(f)).unwrap())
+        .collect();
+    assert_eq!(before, after);
+}
+
+#[test]
+fn bad_input_exits_2_names_the_key_and_writes_nothing() {
+    let dir = scratch("bad");
+    let cases = [
+        (
+            "cable_length = [60.0, 150.0]",
+            "cable_length = [150.0, 60.0]",
+            "envelope.cable_length",
+        ),
+        ("cd = 0.8", "cd = \"high\"", "aero.cd"),
+        ("radius = [0.3, 3.5]", "radius = [0.3, 9.0]", "wheel.radius"),
+        ("cd = 0.8", "cd = = 0.8", "line"),
+    ];
+    for (from, to, named) in cases {
+        let path = edited_example(&dir, from, to);
+        let out_dir = dir.join("never");
+        for args in [
+            vec![
+                "solve",
+                path.to_str().unwrap(),
+                "--out",
+                out_dir.to_str().unwrap(),
+            ],
+            vec![
+                "curves",
+                path.to_str().unwrap(),
+                "--out",
+                out_dir.to_str().unwrap(),
+            ],
+            vec![
+                "check",
+                path.to_str().unwrap(),
+                "--fraction",
+                "0.05",
+                "--radius",
+                "3",
+                "--spin",
+                "60",
+            ],
+        ] {
+            let out = run(&args);
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            assert!(stderr(&out).contains(named), "{args:?}: {}", stderr(&out));
+            assert!(!stderr(&out).contains("panicked"));
+            assert!(!out_dir.exists(), "nothing written for {args:?}");
+        }
+    }
+    let flag = run(&[
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "1.5",
+        "--radius",
+        "3",
+        "--spin",
+        "60",
+    ]);
+    assert_eq!(flag.status.code(), Some(2));
+    assert!(stderr(&flag).contains("--fraction"));
+}
+
+/// Worst lateral η of a design on a dense envelope grid, from the quartic.
+fn worst_lateral(problem: &Problem, wheel: &Wheel) -> f64 {
+    let mass = problem.system.mass(wheel);
+    let env = &problem.envelope;
+    let mut worst = f64::INFINITY;
+    for a in 0..=40 {
+        let delta = env.drag_to_weight.lo
+            + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 40.0;
+        let flight = problem.system.flight(delta);
+        for c in 0..=40 {
+            let l =
+                env.cable_length.lo + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 40.0;
+            worst = worst.min(quartic_eta(&model::quartic(
+                Mode::Lateral,
+                &mass,
+                &flight,
+                l,
+            )));
+        }
+    }
+    worst
+}
+
+#[test]
+fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
+    let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
+    let design = |spin: f64| Wheel {
+        shape: WheelShape::Disk,
+        fraction: 0.05,
+        radius: 3.0,
+        spin,
+    };
+    // The oracle: η rises with spin, peaks and falls (DESIGN §2).
+    assert!(worst_lateral(&problem, &design(60.0)) >= 0.01);
+    assert!(worst_lateral(&problem, &design(400.0)) < 0.01);
+    assert!(worst_lateral(&problem, &design(10.0)) < 0.01);
+
+    let good = run(&[
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "60",
+        "--json",
+    ]);
+    assert_eq!(good.status.code(), Some(0), "{}", stderr(&good));
+    let doc: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
+    assert_eq!(doc["pass"], true);
+    let margin = doc["lateral"]["margin"].as_f64().unwrap();
+    assert!(margin <= worst_lateral(&problem, &design(60.0)) + 1e-12);
+
+    let fast = run(&[
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "400",
+        "--json",
+    ]);
+    assert_eq!(fast.status.code(), Some(1));
+    let doc: serde_json::Value = serde_json::from_slice(&fast.stdout).unwrap();
+    assert_eq!(doc["pass"], false);
+    assert_eq!(doc["lateral"]["pass"], false);
+    assert_eq!(doc["longitudinal"]["pass"], true);
+
+    let text = run(&[
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "400",
+    ]);
+    assert!(stdout(&text).contains("FAIL"));
+}
+
+#[test]
+fn curves_prints_the_shortest_stable_cables_and_writes_csv_and_svg() {
+    let dir = scratch("curves");
+    let out = run(&[
+        "curves",
+        EXAMPLE,
+        "--points",
+        "8",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(!text.contains("NaN"));
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(
+        &header[..3],
+        [
+            "drag_to_weight",
+            "lateral_cable_min",
+            "longitudinal_cable_min"
+        ]
+    );
+    let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 8);
+    for row in &rows {
+        let delta: f64 = row[0].parse().unwrap();
+        let lon: f64 = row[2].parse().unwrap();
+        let expected = longitudinal_floor(&problem, &Wheel::none(), delta);
+        assert!((lon - expected).abs() <= 1e-6 * expected);
+    }
+    assert_eq!(
+        std::fs::read_to_string(dir.join("curves.csv")).unwrap(),
+        text
+    );
+    assert!(
+        std::fs::read_to_string(dir.join("curves.svg"))
+            .unwrap()
+            .contains("D/W")
+    );
+}
+
+#[test]
+fn modes_prints_both_quartics_roots_and_margins() {
+    let out = run(&[
+        "modes",
+        EXAMPLE,
+        "--drag-to-weight",
+        "0.05",
+        "--cable",
+        "100",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("lateral") && text.contains("longitudinal") && text.contains("period"));
+    // Without a wheel, 100 ft is below the lateral bound at D/W 0.05 (≈ 194 ft):
+    assert!(text.contains("UNSTABLE"));
+    let wheel = run(&[
+        "modes",
+        EXAMPLE,
+        "--drag-to-weight",
+        "0.05",
+        "--cable",
+        "100",
+        "--fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "60",
+    ]);
+    assert!(!stdout(&wheel).contains("UNSTABLE"), "{}", stdout(&wheel));
+}
