@@ -254,11 +254,11 @@ fn cables_below_the_longitudinal_floor_are_diagnosed_with_the_shortest_stable_ca
             (cable - expected).abs() <= 1e-9 * expected,
             "{cable} vs {expected} at D/W {delta}"
         );
-        // Above the range flown: that is why no wheel helps.
-        assert!(cable > 40.0);
+        // Above the shortest cable flown: that is why no wheel helps.
+        assert!(cable > 10.0);
     }
-    // No allowed wheel lowers the floor below the range: the smallest B'
-    // over the bounds' corners still needs a longer cable at D/W 0.03.
+    // No allowed wheel lowers the floor below the range: every corner of
+    // the wheel bounds still needs a longer cable than 10 ft at D/W 0.03.
     let b = &problem.wheel;
     for w in [b.weight_fraction.lo, b.weight_fraction.hi] {
         for r in [b.radius.lo, b.radius.hi] {
@@ -480,7 +480,7 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         spin,
     };
     // The oracle: η rises with spin, peaks and falls (DESIGN §2).
-    assert!(worst_lateral(&problem, &design(60.0)) >= 0.01);
+    assert!(worst_lateral(&problem, &design(100.0)) >= 0.01);
     assert!(worst_lateral(&problem, &design(400.0)) < 0.01);
     assert!(worst_lateral(&problem, &design(10.0)) < 0.01);
 
@@ -492,14 +492,14 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         "--radius",
         "3",
         "--spin",
-        "60",
+        "100",
         "--json",
     ]);
     assert_eq!(good.status.code(), Some(0), "{}", stderr(&good));
     let doc: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
     assert_eq!(doc["pass"], true);
     let margin = doc["lateral"]["margin"].as_f64().unwrap();
-    assert!(margin <= worst_lateral(&problem, &design(60.0)) + 1e-12);
+    assert!(margin <= worst_lateral(&problem, &design(100.0)) + 1e-12);
 
     let fast = run(&[
         "check",

@@ -14,7 +14,7 @@
 //! checked rather than trusted.
 //!
 //! ```
-//! use model::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
+//! use slungwheel_model::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
 //! let system = SlungLoad {
 //!     units: Units::Imperial,
 //!     load: Load { length: 20.0, width: 8.0, height: 8.0, weight: 10_000.0, gyration: None },
@@ -25,7 +25,7 @@
 //! };
 //! let flight = system.flight(0.05);
 //! let mass = system.mass(&Wheel::none());
-//! let lateral = model::lateral_quartic(&mass, &flight, 100.0);
+//! let lateral = slungwheel_model::lateral_quartic(&mass, &flight, 100.0);
 //! assert!(lateral.iter().all(|&a| a > 0.0));
 //! ```
 #![warn(missing_docs)]
