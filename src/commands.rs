@@ -19,6 +19,30 @@ use crate::cli::{
     CheckArgs, Cli, Command, CurvesArgs, ModesArgs, RequiredWheelArgs, SolveArgs, WheelArgs,
 };
 
+/// Appends a formatted line to a `String`.
+macro_rules! push_line {
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        writeln!($out, $($arg)*).expect("writing to a String cannot fail");
+    }};
+}
+
+/// Writes to standard output; a reader that went away (`| head`) is not
+/// an error.
+fn emit(text: &str) -> Result<()> {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(e).context("cannot write to standard output")
+        }
+        _ => Ok(()),
+    }
+}
+
 /// How a command that ran to the end turned out.
 pub enum Outcome {
     /// Success: exit 0.
@@ -190,20 +214,23 @@ fn solve(args: SolveArgs) -> Result<Outcome> {
     match &solution.status {
         Status::Optimal => {
             if !args.quiet {
-                print!("{}", report::table::front_table(&problem, &solution));
+                let mut text = report::table::front_table(&problem, &solution);
                 for path in &written {
-                    println!("wrote {}", path.display());
+                    push_line!(text, "wrote {}", path.display());
                 }
+                emit(&text)?;
             }
             Ok(Outcome::Success)
         }
         Status::Infeasible(diagnosis) => {
-            println!("{}", report::front::diagnosis_message(&problem, diagnosis));
+            let mut text = report::front::diagnosis_message(&problem, diagnosis);
+            text.push('\n');
             if !args.quiet {
                 for path in &written {
-                    println!("wrote {}", path.display());
+                    push_line!(text, "wrote {}", path.display());
                 }
             }
+            emit(&text)?;
             Ok(Outcome::Negative)
         }
     }
@@ -232,9 +259,9 @@ fn check(args: CheckArgs) -> Result<Outcome> {
             "longitudinal": mode_json(&problem, &report.longitudinal),
             "pass": report.pass(),
         });
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        emit(&(serde_json::to_string_pretty(&doc)? + "\n"))?;
     } else {
-        print!("{}", check_text(&problem, &wheel, &report));
+        emit(&check_text(&problem, &wheel, &report))?;
     }
     Ok(if report.pass() {
         Outcome::Success
@@ -314,12 +341,18 @@ fn curves(args: CurvesArgs) -> Result<Outcome> {
     }
     let range = &problem.envelope.drag_to_weight;
     let n = args.points;
+    // Rounded to 12 significant digits so that the CSV says 0.035, not
+    // 0.034999999999999996.
+    let round = |x: f64| {
+        let scale = 10f64.powi(11 - x.abs().log10().floor() as i32);
+        (x * scale).round() / scale
+    };
     let deltas: Vec<f64> = (0..n)
         .map(|i| {
             if i + 1 == n {
                 range.hi
             } else {
-                range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64
+                round(range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64)
             }
         })
         .collect();
@@ -337,7 +370,7 @@ fn curves(args: CurvesArgs) -> Result<Outcome> {
     let shown = with_wheel.as_ref().unwrap_or(&bare);
     let csv = report::curves::curves_csv(shown);
     let svg = report::curves::curves_svg(&problem, &bare, with_wheel.as_deref(), label.as_deref())?;
-    print!("{}", String::from_utf8_lossy(&csv));
+    emit(&String::from_utf8_lossy(&csv))?;
     let dir = out_dir(&args.out, &args.problem);
     for path in write_outputs(
         &dir,
@@ -360,8 +393,10 @@ fn modes(args: ModesArgs) -> Result<Outcome> {
         bail!("--cable: {cable} is out of range; expected a cable length > 0 {unit}");
     }
     let flight = problem.system.flight(delta);
+    let mut out = String::new();
     let mass = problem.system.mass(&wheel);
-    println!(
+    push_line!(
+        out,
         "flight: D/W {delta}, cable {cable} {unit}, speed U0 {:.4} {}, dynamic pressure {:.4} {}/{}²",
         flight.u0,
         problem.system.units.speed(),
@@ -372,8 +407,9 @@ fn modes(args: ModesArgs) -> Result<Outcome> {
     for mode in Mode::ALL {
         let a = model::quartic(mode, &mass, &flight, cable);
         let margin = stability::margin::hurwitz_margin(&a);
-        println!();
-        println!(
+        push_line!(out, "");
+        push_line!(
+            out,
             "{} quartic (seed Eq. {}): {:?}",
             mode.name(),
             if mode == Mode::Lateral { 4 } else { 3 },
@@ -385,28 +421,40 @@ fn modes(args: ModesArgs) -> Result<Outcome> {
             "UNSTABLE"
         };
         match &margin.failed {
-            Some(failure) => println!("  hurwitz margin η = {} ({verdict}: {failure})", margin.eta),
-            None => println!("  hurwitz margin η = {:.6} ({verdict})", margin.eta),
+            Some(failure) => push_line!(
+                out,
+                "  hurwitz margin η = {} ({verdict}: {failure})",
+                margin.eta
+            ),
+            None => push_line!(out, "  hurwitz margin η = {:.6} ({verdict})", margin.eta),
         }
-        println!(
+        push_line!(
+            out,
             "  decay rate σ = {:.6} 1/s, least damping ζ = {:.6}",
             stability::margin::decay_rate(&a),
             stability::margin::min_damping(&a)
         );
-        println!(
+        push_line!(
+            out,
             "  {:>26}  {:>9}  {:>12}  {:>10}",
-            "root λ [1/s]", "damping ζ", "ωn [rad/s]", "period [s]"
+            "root λ [1/s]",
+            "damping ζ",
+            "ωn [rad/s]",
+            "period [s]"
         );
         for root in stability::roots::try_roots(&a)? {
             let value = format!("{:+.6} {:+.6}i", root.value.re, root.value.im);
             let period = root
                 .period
                 .map_or_else(|| "—".to_string(), |p| format!("{p:.4}"));
-            println!(
+            push_line!(
+                out,
                 "  {value:>26}  {:>9.5}  {:>12.6}  {period:>10}",
-                root.damping_ratio, root.natural_frequency
+                root.damping_ratio,
+                root.natural_frequency
             );
         }
     }
+    emit(&out)?;
     Ok(Outcome::Success)
 }

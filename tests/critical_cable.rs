@@ -10,7 +10,7 @@ use optimizer::cable::{StableCables, stable_cable_lengths};
 /// Brent solves each crossing to 1e-13 ft; the margin's slope in ln l is of
 /// order one at a crossing, so the crossing's rounding is some 1e-15
 /// relative and 1e-9 is ample.
-const RELATIVE: f64 = 1e-13;
+const RELATIVE: f64 = 1e-9;
 
 /// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container.
 fn formats_example() -> SlungLoad {

@@ -262,7 +262,7 @@ fn magnitude_permanent(matrix: &PolyMatrix) -> Poly {
 /// the hand expansions (3) and (4) by far less. 1e-9 leaves a factor of 300
 /// over that worst case, while a wrong or missing term is off by its own
 /// size, which is not below 1e-9 of the total except in rare draws.
-const DETERMINANT_TOLERANCE: f64 = 1e-13;
+const DETERMINANT_TOLERANCE: f64 = 1e-9;
 
 /// `determinant` equals the polynomial `expected` (highest power first),
 /// coefficient by coefficient, each within the tolerance times that

@@ -15,6 +15,10 @@ use crate::ReportError;
 /// target from several threads.
 static TEMPORARIES: AtomicU64 = AtomicU64::new(0);
 
+/// Set this environment variable to make [`write_all_or_nothing`] fail
+/// after writing its temporaries and before renaming any: a test hook.
+pub const INJECT_WRITE_FAILURE: &str = "SLUNGWHEEL_INJECT_WRITE_FAILURE";
+
 /// Replaces `path` with `bytes` atomically.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
     let temporary = write_temporary(path, bytes)?;
@@ -27,6 +31,11 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
 /// Only a failing rename — which within one folder means the file system
 /// itself failed — can leave the renames before it done; the remaining
 /// temporaries are still removed.
+///
+/// Test hook: when the environment variable [`INJECT_WRITE_FAILURE`] is
+/// set (to any value), this fails with an I/O error after writing every
+/// temporary and before renaming any, cleaning up as on any failure, so
+/// that tests can check that a failed write loses nothing.
 pub fn write_all_or_nothing(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ReportError> {
     let mut temporaries = Vec::with_capacity(files.len());
     for (path, bytes) in files {
@@ -37,6 +46,16 @@ pub fn write_all_or_nothing(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ReportEr
                 return Err(error);
             }
         }
+    }
+    if std::env::var_os(INJECT_WRITE_FAILURE).is_some() {
+        temporaries.iter().for_each(|temporary| discard(temporary));
+        return Err(ReportError::Io {
+            path: files
+                .first()
+                .map(|(path, _)| path.clone())
+                .unwrap_or_default(),
+            source: io::Error::other(format!("{INJECT_WRITE_FAILURE} is set (injected failure)")),
+        });
     }
     for (done, (temporary, (path, _))) in temporaries.iter().zip(files).enumerate() {
         if let Err(error) = rename_into_place(temporary, path) {
