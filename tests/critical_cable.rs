@@ -7,9 +7,10 @@
 use model::{Aero, Load, Mode, SlungLoad, Units, Wheel, WheelShape, lateral_quartic};
 use optimizer::cable::{StableCables, stable_cable_lengths};
 
-/// Brent solves each crossing to 1e-13 ft; the margin's slope in ln l is of
-/// order one at a crossing, so the crossing's rounding is some 1e-15
-/// relative and 1e-9 is ample.
+/// Brent solves each crossing to 1e-13 ft; what limits the crossing is the
+/// rounding of `η = 1 − a0a3/(a1a2) − a1a4/(a2a3)` near zero divided by its
+/// slope in ln l, which is smallest at small D/W. The errors seen are at most
+/// 7e-12 (longitudinal, D/W 0.005), so 1e-9 leaves a factor of 100.
 const RELATIVE: f64 = 1e-9;
 
 /// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container.

@@ -190,14 +190,14 @@ fn every_front_point_is_stable_on_a_grid_ten_times_denser_than_the_solver() {
                         );
                         assert!(a[3] * (a[1] * a[2] - a[0] * a[3]) - a[1] * a[1] * a[4] > 0.0);
                     }
-                    // … and the required margins, to rounding (1e-12 of η ≤ 1).
+                    // … and the required margins.
                     assert!(
-                        quartic_eta(&lat) >= c_lat - 1e-12,
+                        quartic_eta(&lat) >= c_lat,
                         "{path} W1 {} at ({delta}, {l})",
                         point.wheel_weight
                     );
                     assert!(
-                        quartic_eta(&lon) >= c_lon - 1e-12,
+                        quartic_eta(&lon) >= c_lon,
                         "{path} W1 {} at ({delta}, {l})",
                         point.wheel_weight
                     );

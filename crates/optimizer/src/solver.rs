@@ -630,12 +630,16 @@ impl<'a> Sizing<'a> {
 
     fn front_point(&self, fraction: f64, design: &AtRadius) -> FrontPoint {
         let bounds = &self.problem.wheel;
-        let h = (design.s * design.mass.a_roll).sqrt();
+        // A hair (1e-12) above the cheapest spin, so that rounding never
+        // puts the certified margin below its requirement; never above
+        // the tip-speed limit.
+        let cheapest = (design.s * (1.0 + 1e-12) * design.mass.a_roll).sqrt();
         let spin = if design.mass.c1 > 0.0 {
-            h / design.mass.c1
+            (cheapest / design.mass.c1).min(bounds.max_tip_speed / design.radius)
         } else {
             0.0
         };
+        let h = design.mass.c1 * spin;
         let wheel = self.wheel(fraction, design.radius, spin);
         let certificate = Certificate {
             lateral: self.certified(Mode::Lateral, &wheel),

@@ -1,0 +1,313 @@
+//! Solver speed, from one margin evaluation up to the whole Pareto front
+//! of the seed's 8×8×20 ft container (`problems/container-8x8x20.toml`).
+//!
+//! * `margin/*`: one evaluation at one envelope point, as the solver's
+//!   inner loop makes it (the flight condition already worked out).
+//! * `envelope/*`: one design's worst case over the continuous envelope,
+//!   on the default 21×11 grid.
+//! * `design/*`: one minimum-energy design (see [`design`] for the proxy).
+//! * `front/*`: the whole 30-point front, on one thread and on all.
+//! * `front_points/*`, `front_grid/*`: how the front grows with the number
+//!   of points and with the solver's envelope grid, on one thread so that
+//!   the numbers count work rather than parallel speed-up.
+//!
+//! Every bench checks its answer once before timing it, so that a fast
+//! wrong answer fails instead of passing. Short runs while developing:
+//! `cargo bench --bench solver -- --warm-up-time 1 --measurement-time 3`.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+use model::{FlightCondition, MassProperties, Mode};
+use optimizer::envelope::{self, EnvelopePoint, GridSize};
+use optimizer::problem::{MarginRequirement, Problem};
+use optimizer::spin::lateral_spin_interval;
+use optimizer::{Solution, SolveSettings, Status};
+use stability::quartic_eta;
+
+const PROBLEM: &str = "problems/container-8x8x20.toml";
+/// The lightest feasible wheel of [`PROBLEM`], lbf (tests/optima.rs checks
+/// it against an independent nested solve).
+const LIGHTEST_WHEEL: f64 = 138.37;
+/// Slack allowed below a required margin: rounding, not a looser margin.
+const MARGIN_ROUNDING: f64 = 1e-9;
+
+fn problem() -> Problem {
+    Problem::from_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join(PROBLEM))
+        .expect("the shipped example parses")
+}
+
+fn hurwitz(requirement: MarginRequirement) -> f64 {
+    match requirement {
+        MarginRequirement::Hurwitz(c) => c,
+        other => panic!("{PROBLEM} uses hurwitz margins, not {other:?}"),
+    }
+}
+
+/// Required η of each mode.
+fn required(problem: &Problem, mode: Mode) -> f64 {
+    match mode {
+        Mode::Lateral => hurwitz(problem.stability.lateral),
+        Mode::Longitudinal => hurwitz(problem.stability.longitudinal),
+    }
+}
+
+/// Runs `f` on a rayon pool of `threads` threads (`None`: one per core),
+/// so that everything `solve` runs in parallel stays inside it.
+fn on_pool<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> T {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    builder.build().expect("rayon pool starts").install(f)
+}
+
+fn solve(problem: &Problem, settings: &SolveSettings) -> Solution {
+    optimizer::solve(problem, settings, &|_, _| {}).expect("the solver supports the example")
+}
+
+/// Panics unless `solution` is the front `settings` asked for: optimal,
+/// every point there, lightest wheel first and where it should be, energy
+/// falling as weight rises, every certified margin meeting its requirement.
+fn check_front(problem: &Problem, settings: &SolveSettings, solution: &Solution) {
+    assert_eq!(solution.status, Status::Optimal);
+    let points = &solution.points;
+    assert_eq!(points.len(), settings.points, "front points");
+    let lightest = points[0].wheel_weight;
+    assert!(
+        (lightest / LIGHTEST_WHEEL - 1.0).abs() <= 0.01,
+        "lightest wheel {lightest} lbf, expected {LIGHTEST_WHEEL} lbf within 1%"
+    );
+    for pair in points.windows(2) {
+        assert!(pair[0].wheel_weight < pair[1].wheel_weight);
+        assert!(pair[0].spin_energy > pair[1].spin_energy);
+    }
+    for point in points {
+        for mode in Mode::ALL {
+            let margin = point.certificate.of(mode).value;
+            assert!(
+                margin >= required(problem, mode) - MARGIN_ROUNDING,
+                "{} margin {margin} at W1 = {}",
+                mode.name(),
+                point.wheel_weight
+            );
+        }
+    }
+}
+
+/// The lightest design of the front, where the lateral margin is active:
+/// the operating point of the smaller benches.
+struct Design {
+    mass: MassProperties,
+    /// Each mode's certified worst case.
+    worst: [EnvelopePoint; 2],
+}
+
+fn lightest_design(problem: &Problem) -> Design {
+    let settings = SolveSettings::for_problem(problem);
+    let solution = solve(problem, &settings);
+    check_front(problem, &settings, &solution);
+    let point = &solution.points[0];
+    Design {
+        mass: problem.system.mass(&point.wheel),
+        worst: Mode::ALL.map(|mode| point.certificate.of(mode)),
+    }
+}
+
+fn eta(mode: Mode, mass: &MassProperties, flight: &FlightCondition, cable_length: f64) -> f64 {
+    quartic_eta(&model::quartic(mode, mass, flight, cable_length))
+}
+
+/// (a) One margin evaluation at one envelope point: each mode's η at its
+/// worst case, and the lateral spin interval there.
+fn margin(c: &mut Criterion) {
+    let problem = problem();
+    let design = lightest_design(&problem);
+    let mut group = c.benchmark_group("margin");
+    for (mode, worst) in Mode::ALL.into_iter().zip(design.worst) {
+        let flight = problem.system.flight(worst.drag_to_weight);
+        let l = worst.cable_length;
+        let value = eta(mode, &design.mass, &flight, l);
+        assert!(
+            (value - worst.value).abs() <= 1e-12,
+            "{} η {value}, certificate says {}",
+            mode.name(),
+            worst.value
+        );
+        assert!(value >= required(&problem, mode) - MARGIN_ROUNDING);
+        let quartic = match mode {
+            Mode::Lateral => model::lateral_quartic,
+            Mode::Longitudinal => model::longitudinal_quartic,
+        };
+        group.bench_function(format!("{}_eta", mode.name()), |b| {
+            b.iter(|| {
+                quartic_eta(&quartic(
+                    black_box(&design.mass),
+                    black_box(&flight),
+                    black_box(l),
+                ))
+            })
+        });
+    }
+
+    let [worst, _] = design.worst;
+    let flight = problem.system.flight(worst.drag_to_weight);
+    let l = worst.cable_length;
+    let c_lat = required(&problem, Mode::Lateral);
+    let interval = lateral_spin_interval(&design.mass, &flight, l, c_lat);
+    // The design spins as slowly as the margin allows at its critical point.
+    let s = design.mass.h * design.mass.h / design.mass.a_roll;
+    assert!(
+        (interval.lo / s - 1.0).abs() <= 1e-6 && interval.hi > s,
+        "spin interval {interval:?}, design s = {s}"
+    );
+    group.bench_function("lateral_spin_interval", |b| {
+        b.iter(|| {
+            lateral_spin_interval(
+                black_box(&design.mass),
+                black_box(&flight),
+                black_box(l),
+                black_box(c_lat),
+            )
+        })
+    });
+    group.finish();
+}
+
+/// (b) One design's worst case over the envelope, default grid, as the
+/// solver searches it (`minimize`) and as it certifies it
+/// (`minimize_certified`: confirmed on a grid ten times denser).
+fn worst_case(c: &mut Criterion) {
+    let problem = problem();
+    let design = lightest_design(&problem);
+    let grid = GridSize::default();
+    let mut group = c.benchmark_group("envelope");
+    for (mode, certified) in Mode::ALL.into_iter().zip(design.worst) {
+        let mass = design.mass;
+        let f = move |flight: &FlightCondition, l: f64| eta(mode, &mass, flight, l);
+        let search = envelope::minimize(&problem.system, &problem.envelope, grid, &f);
+        let dense = envelope::minimize_certified(&problem.system, &problem.envelope, grid, &f);
+        // The certificate is what `solve` reported for this wheel, and the
+        // denser search can only find a lower worst case.
+        assert_eq!(dense.point, certified, "{} certificate", mode.name());
+        assert!(dense.point.value <= search.point.value);
+        assert!(search.point.value - dense.point.value <= 1e-9);
+        assert!(search.evaluations > grid.points() as u64);
+        group.bench_function(format!("minimize/{}", mode.name()), |b| {
+            b.iter(|| envelope::minimize(&problem.system, &problem.envelope, black_box(grid), &f))
+        });
+        group.bench_function(format!("minimize_certified/{}", mode.name()), |b| {
+            b.iter(|| {
+                envelope::minimize_certified(
+                    &problem.system,
+                    &problem.envelope,
+                    black_box(grid),
+                    &f,
+                )
+            })
+        });
+    }
+    group.finish();
+}
+
+/// Groups of whole solves: tens of milliseconds each, so flat sampling
+/// and fewer samples than criterion's default of 100.
+fn solve_group<'c>(
+    c: &'c mut Criterion,
+    name: &str,
+) -> criterion::BenchmarkGroup<'c, criterion::measurement::WallTime> {
+    let mut group = c.benchmark_group(name);
+    group.sampling_mode(SamplingMode::Flat).sample_size(20);
+    group
+}
+
+/// Checks the front of `settings` once on `threads`, then times it there.
+fn bench_front(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: BenchmarkId,
+    problem: &Problem,
+    settings: &SolveSettings,
+    threads: Option<usize>,
+) {
+    on_pool(threads, || {
+        check_front(problem, settings, &solve(problem, settings));
+        group.bench_function(id, |b| b.iter(|| solve(problem, black_box(settings))));
+    });
+}
+
+/// (c) One minimum-energy design at a fixed wheel weight. No public
+/// function computes one alone, so this times the closest public proxy: a
+/// front of two points, the lightest feasible wheel and the heaviest
+/// allowed. It includes the bisection for the lightest wheel, which costs
+/// more than the designs themselves; `front/threads/1` minus this, over 28,
+/// is the cost of one more design.
+fn design(c: &mut Criterion) {
+    let problem = problem();
+    let settings = SolveSettings {
+        points: 2,
+        ..SolveSettings::for_problem(&problem)
+    };
+    let mut group = solve_group(c, "design");
+    bench_front(
+        &mut group,
+        BenchmarkId::new("front_of_2", "threads/1"),
+        &problem,
+        &settings,
+        Some(1),
+    );
+    group.finish();
+}
+
+/// (d) The whole front of the example, on one thread and on all.
+fn front(c: &mut Criterion) {
+    let problem = problem();
+    let settings = SolveSettings::for_problem(&problem);
+    let mut group = solve_group(c, "front");
+    for (label, threads) in [("1", Some(1)), ("all", None)] {
+        bench_front(
+            &mut group,
+            BenchmarkId::new("threads", label),
+            &problem,
+            &settings,
+            threads,
+        );
+    }
+    group.finish();
+}
+
+/// (e) The front on one thread as the number of points and the solver's
+/// envelope grid grow.
+fn scaling(c: &mut Criterion) {
+    let problem = problem();
+    let defaults = SolveSettings::for_problem(&problem);
+
+    let mut group = solve_group(c, "front_points");
+    for points in [10, 30, 100] {
+        let settings = SolveSettings {
+            points,
+            ..defaults.clone()
+        };
+        let id = BenchmarkId::from_parameter(points);
+        bench_front(&mut group, id, &problem, &settings, Some(1));
+    }
+    group.finish();
+
+    let mut group = solve_group(c, "front_grid");
+    for (drag_to_weight, cable_length) in [(11, 6), (21, 11), (41, 21)] {
+        let grid = GridSize {
+            drag_to_weight,
+            cable_length,
+        };
+        let settings = SolveSettings {
+            grid,
+            ..defaults.clone()
+        };
+        let id = BenchmarkId::from_parameter(format!("{drag_to_weight}x{cable_length}"));
+        bench_front(&mut group, id, &problem, &settings, Some(1));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, margin, worst_case, design, front, scaling);
+criterion_main!(benches);
