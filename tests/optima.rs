@@ -137,14 +137,11 @@ fn every_front_energy_matches_an_independent_nested_solve() {
         let problem = example(path);
         let solution = solved(&problem);
         assert_eq!(solution.status, Status::Optimal, "{path}");
-        // Every other point keeps the test fast; both ends always.
-        let n = solution.points.len();
+        let mut largest_gap = 0.0_f64;
         for (i, point) in solution.points.iter().enumerate() {
-            if i % 3 != 0 && i + 1 != n {
-                continue;
-            }
             let expected = brute_force_energy(&problem, point.wheel.fraction);
             let gap = (point.spin_energy - expected).abs() / expected;
+            largest_gap = largest_gap.max(gap);
             assert!(
                 gap <= 1e-6,
                 "{path} point {i} (W1 {}): solver E {} vs brute force {} (gap {gap:e})",
@@ -153,6 +150,7 @@ fn every_front_energy_matches_an_independent_nested_solve() {
                 expected
             );
         }
+        eprintln!("{path}: largest relative energy gap to the brute force {largest_gap:e}");
     }
 }
 
