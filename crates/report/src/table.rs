@@ -57,7 +57,24 @@ fn columns(problem: &Problem) -> Vec<Column> {
 pub fn front_table(problem: &Problem, solution: &Solution) -> String {
     let mut out = format!("{} ({})\n", problem.name, problem.system.units.name());
     match &solution.status {
-        Status::Optimal => out.push_str(&points_table(problem, &solution.points)),
+        Status::Optimal => {
+            out.push_str(&points_table(problem, &solution.points));
+            if let [only] = solution.points.as_slice()
+                && only.spin_energy == 0.0
+            {
+                let note = format!(
+                    "No spin is needed: the box meets both margins everywhere in the envelope \
+                     with the lightest allowed wheel ({} {}) at rest, so the front collapses \
+                     to that one design.",
+                    significant(only.wheel_weight, 4),
+                    problem.system.units.force()
+                );
+                for line in wrap(&note, MESSAGE_WIDTH) {
+                    out.push_str(&line);
+                    out.push('\n');
+                }
+            }
+        }
         Status::Infeasible(diagnosis) => {
             for line in wrap(&diagnosis_message(problem, diagnosis), MESSAGE_WIDTH) {
                 out.push_str(&line);
