@@ -382,3 +382,109 @@ fn nelder_mead<F: EnvelopeFn>(
         Err(_) => from,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::Range;
+    use model::{Aero, Load, Units};
+
+    fn system() -> SlungLoad {
+        SlungLoad {
+            units: Units::Imperial,
+            load: Load {
+                length: 20.0,
+                width: 8.0,
+                height: 8.0,
+                weight: 10_000.0,
+                gyration: None,
+            },
+            aero: Aero {
+                reference_area: 64.0,
+                reference_length: 20.0,
+                cd: 0.8,
+                cl_alpha: 0.5,
+                cm_alpha: -1.0,
+                cy_beta: -1.5,
+                cn_beta: 0.3,
+                air_density: 0.002377,
+            },
+        }
+    }
+
+    fn envelope() -> Envelope {
+        Envelope {
+            drag_to_weight: Range { lo: 0.03, hi: 0.1 },
+            cable_length: Range {
+                lo: 60.0,
+                hi: 150.0,
+            },
+        }
+    }
+
+    #[test]
+    fn finds_an_interior_minimum_between_grid_points() {
+        // A bowl centred off every grid line, well inside the envelope.
+        let (d0, l0) = (0.061_234_5, 97.654_321);
+        let f = |flight: &FlightCondition, l: f64| {
+            let d = (flight.drag_to_weight - d0) / 0.07;
+            let c = (l - l0) / 90.0;
+            -1.0 + d * d + 2.0 * c * c + d * c
+        };
+        let found = minimize(&system(), &envelope(), GridSize::default(), &f);
+        assert!((found.point.value + 1.0).abs() < 1e-12, "{:?}", found.point);
+        assert!((found.point.drag_to_weight - d0).abs() < 1e-6 * 0.07);
+        assert!((found.point.cable_length - l0).abs() < 1e-6 * 90.0);
+    }
+
+    #[test]
+    fn finds_a_minimum_along_an_edge() {
+        // Decreasing towards the short-cable edge, lowest at an interior D/W.
+        let d0 = 0.047_77;
+        let f = |flight: &FlightCondition, l: f64| {
+            let d = flight.drag_to_weight - d0;
+            1e4 * d * d + l / 150.0
+        };
+        let found = minimize(&system(), &envelope(), GridSize::default(), &f);
+        assert_eq!(found.point.cable_length, 60.0);
+        assert!((found.point.drag_to_weight - d0).abs() < 1e-8);
+        assert!((found.point.value - 0.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_dense_grid_catches_a_dip_the_coarse_grid_misses() {
+        // A narrow well midway between coarse grid lines (about three of
+        // its widths from the nearest), on a gentle slope whose coarse
+        // minimum is the short-cable edge.
+        let (d0, l0) = (0.05625, 100.5);
+        let f = |flight: &FlightCondition, l: f64| {
+            let r2 = ((flight.drag_to_weight - d0) / 0.0006).powi(2) + ((l - l0) / 2.5).powi(2);
+            1.0 - (-r2).exp() + 0.01 * (l - 60.0) / 90.0
+        };
+        let grid = GridSize::default();
+        let coarse = minimize(&system(), &envelope(), grid, &f);
+        assert!(
+            coarse.point.value > 0.99,
+            "the coarse grid should miss it: {:?}",
+            coarse.point
+        );
+        let certified = minimize_certified(&system(), &envelope(), grid, &f);
+        assert!(certified.point.value < 0.005, "{:?}", certified.point);
+        assert!((certified.point.drag_to_weight - d0).abs() < 1e-5);
+        assert!(certified.evaluations >= grid.denser(CONFIRM_FACTOR).points() as u64);
+    }
+
+    #[test]
+    fn minus_infinity_is_a_worst_case_not_a_crash() {
+        let f = |flight: &FlightCondition, l: f64| {
+            if flight.drag_to_weight > 0.09 && l < 70.0 {
+                f64::NEG_INFINITY
+            } else {
+                1.0
+            }
+        };
+        let found = minimize_certified(&system(), &envelope(), GridSize::default(), &f);
+        assert_eq!(found.point.value, f64::NEG_INFINITY);
+        assert!(found.point.drag_to_weight > 0.09 && found.point.cable_length < 70.0);
+    }
+}
