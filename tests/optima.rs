@@ -336,3 +336,26 @@ fn certificates_are_confirmed_on_the_dense_grid() {
         );
     }
 }
+
+#[test]
+fn a_single_weight_is_solved_like_a_front_point() {
+    let problem = example(EXAMPLES[0]);
+    let fraction = 500.0 / problem.system.load.weight;
+    let design =
+        optimizer::design_at_weight(&problem, &SolveSettings::for_problem(&problem), fraction)
+            .expect("solver starts")
+            .expect("500 lbf is feasible");
+    let expected = brute_force_energy(&problem, fraction);
+    assert!((design.spin_energy - expected).abs() <= 1e-6 * expected);
+    assert!(design.certificate.lateral.value >= hurwitz(&problem.stability.lateral));
+    // Below the lightest feasible wheel there is no design.
+    let solution = solved(&problem);
+    let lightest = solution.points[0].wheel.fraction;
+    let none = optimizer::design_at_weight(
+        &problem,
+        &SolveSettings::for_problem(&problem),
+        0.9 * lightest,
+    )
+    .unwrap();
+    assert!(none.is_none());
+}

@@ -13,5 +13,6 @@ pub mod solver;
 pub mod spin;
 
 pub use solver::{
-    Active, Certificate, Diagnosis, FrontPoint, Solution, SolveSettings, Status, solve,
+    Active, Certificate, Diagnosis, FrontPoint, Solution, SolveSettings, Status, design_at_weight,
+    solve,
 };

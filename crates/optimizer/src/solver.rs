@@ -784,6 +784,21 @@ impl<'a> Sizing<'a> {
     }
 }
 
+/// The minimum-energy design at one wheel weight fraction `w`, certified
+/// like a front point; `None` when no allowed radius and spin meets the
+/// requirements at that weight.
+pub fn design_at_weight(
+    problem: &Problem,
+    settings: &SolveSettings,
+    fraction: f64,
+) -> Result<Option<FrontPoint>, SolveError> {
+    let sizing = Sizing::new(problem, settings)?;
+    let mut set = sizing.corners();
+    Ok(sizing
+        .min_energy_verified(&mut set, fraction, None)
+        .map(|design| sizing.front_point(fraction, &design)))
+}
+
 /// Computes the Pareto front of `problem`. `progress(done, total)` is
 /// called as front points are finished.
 pub fn solve(
