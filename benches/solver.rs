@@ -5,7 +5,7 @@
 //!   inner loop makes it (the flight condition already worked out).
 //! * `envelope/*`: one design's worst case over the continuous envelope,
 //!   on the default 21×11 grid.
-//! * `design/*`: one minimum-energy design (see [`design`] for the proxy).
+//! * `design/*`: one certified minimum-energy design at a fixed wheel weight.
 //! * `front/*`: the whole 30-point front, on one thread and on all.
 //! * `front_points/*`, `front_grid/*`: how the front grows with the number
 //!   of points and with the solver's envelope grid, on one thread so that
@@ -18,7 +18,10 @@
 use std::hint::black_box;
 use std::path::Path;
 
-use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main,
+};
 use model::{FlightCondition, MassProperties, Mode};
 use optimizer::envelope::{self, EnvelopePoint, GridSize};
 use optimizer::problem::{MarginRequirement, Problem};
@@ -53,14 +56,14 @@ fn required(problem: &Problem, mode: Mode) -> f64 {
     }
 }
 
-/// Runs `f` on a rayon pool of `threads` threads (`None`: one per core),
-/// so that everything `solve` runs in parallel stays inside it.
-fn on_pool<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> T {
+/// A rayon pool of `threads` threads (`None`: one per core); whatever
+/// `solve` runs in parallel stays inside the pool it is installed in.
+fn pool(threads: Option<usize>) -> rayon::ThreadPool {
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);
     }
-    builder.build().expect("rayon pool starts").install(f)
+    builder.build().expect("rayon pool starts")
 }
 
 fn solve(problem: &Problem, settings: &SolveSettings) -> Solution {
@@ -211,12 +214,9 @@ fn worst_case(c: &mut Criterion) {
     group.finish();
 }
 
-/// Groups of whole solves: tens of milliseconds each, so flat sampling
-/// and fewer samples than criterion's default of 100.
-fn solve_group<'c>(
-    c: &'c mut Criterion,
-    name: &str,
-) -> criterion::BenchmarkGroup<'c, criterion::measurement::WallTime> {
+/// Groups of solves, a millisecond or more each: flat sampling and fewer
+/// samples than criterion's default of 100.
+fn solve_group<'c>(c: &'c mut Criterion, name: &str) -> BenchmarkGroup<'c, WallTime> {
     let mut group = c.benchmark_group(name);
     group.sampling_mode(SamplingMode::Flat).sample_size(20);
     group
@@ -224,38 +224,55 @@ fn solve_group<'c>(
 
 /// Checks the front of `settings` once on `threads`, then times it there.
 fn bench_front(
-    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    group: &mut BenchmarkGroup<'_, WallTime>,
     id: BenchmarkId,
     problem: &Problem,
     settings: &SolveSettings,
     threads: Option<usize>,
 ) {
-    on_pool(threads, || {
-        check_front(problem, settings, &solve(problem, settings));
-        group.bench_function(id, |b| b.iter(|| solve(problem, black_box(settings))));
+    let pool = pool(threads);
+    check_front(
+        problem,
+        settings,
+        &pool.install(|| solve(problem, settings)),
+    );
+    group.bench_function(id, |b| {
+        b.iter(|| pool.install(|| solve(problem, black_box(settings))))
     });
 }
 
-/// (c) One minimum-energy design at a fixed wheel weight. No public
-/// function computes one alone, so this times the closest public proxy: a
-/// front of two points, the lightest feasible wheel and the heaviest
-/// allowed. It includes the bisection for the lightest wheel, which costs
-/// more than the designs themselves; `front/threads/1` minus this, over 28,
-/// is the cost of one more design.
+/// (c) One certified minimum-energy design at a fixed wheel weight, the
+/// middle of the front, on one thread: the exchange method started from
+/// the envelope's corners, then the certificate on the dense grid.
 fn design(c: &mut Criterion) {
     let problem = problem();
-    let settings = SolveSettings {
-        points: 2,
-        ..SolveSettings::for_problem(&problem)
+    let settings = SolveSettings::for_problem(&problem);
+    let front = solve(&problem, &settings);
+    check_front(&problem, &settings, &front);
+    let expected = &front.points[front.points.len() / 2];
+    let fraction = expected.wheel.fraction;
+    let pool = pool(Some(1));
+    let at_weight = || {
+        optimizer::design_at_weight(&problem, black_box(&settings), black_box(fraction))
+            .expect("the solver supports the example")
     };
-    let mut group = solve_group(c, "design");
-    bench_front(
-        &mut group,
-        BenchmarkId::new("front_of_2", "threads/1"),
-        &problem,
-        &settings,
-        Some(1),
+    let design = pool
+        .install(at_weight)
+        .expect("a weight on the front has a design");
+    assert!(
+        (design.spin_energy / expected.spin_energy - 1.0).abs() <= 1e-6,
+        "energy {} at W1 = {}, the front says {}",
+        design.spin_energy,
+        design.wheel_weight,
+        expected.spin_energy
     );
+    for mode in Mode::ALL {
+        assert!(design.certificate.of(mode).value >= required(&problem, mode) - MARGIN_ROUNDING);
+    }
+    let mut group = solve_group(c, "design");
+    group.bench_function(BenchmarkId::new("at_weight", "threads/1"), |b| {
+        b.iter(|| pool.install(at_weight))
+    });
     group.finish();
 }
 
