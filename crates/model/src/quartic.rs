@@ -33,12 +33,13 @@ pub fn longitudinal_quartic(mass: &MassProperties, flight: &FlightCondition, l: 
     let a = l * f.sin_gamma;
     let h = l * f.cos_gamma;
     let (a2, h2, l2) = (a * a, h * h, l * l);
+    let l2_over_a = l2 / a;
     [
         mass.m * b * l2,
         -(a2 * b * f.zw + h2 * b * f.xu),
-        -(l2 * mass.m * f.u0 * f.mw + l2 / a * b * f.x0),
+        -(l2 * mass.m * f.u0 * f.mw + l2_over_a * b * f.x0),
         h2 * f.u0 * f.xu * f.mw + a2 * f.mw * f.x0,
-        l2 / a * f.x0 * f.u0 * f.mw,
+        l2_over_a * f.x0 * f.u0 * f.mw,
     ]
 }
 
@@ -63,15 +64,16 @@ pub fn lateral_quartic_split(
 ) -> ([f64; 5], [f64; 5]) {
     let f = flight;
     let (m, c) = (mass.m, mass.c_yaw);
-    let a = l * f.sin_gamma;
+    // −X0/a = D/a, the cable's restoring stiffness per unit sway.
+    let restoring = -f.x0 / (l * f.sin_gamma);
     let base = [
         m * c,
         -f.yv * c,
-        -f.x0 * c / a + f.nv * m * f.u0,
+        restoring * c + f.nv * m * f.u0,
         -f.nv * f.x0,
-        -f.nv * f.u0 * f.x0 / a,
+        f.nv * f.u0 * restoring,
     ];
-    let per_spin = [0.0, 0.0, m, -f.yv, -f.x0 / a];
+    let per_spin = [0.0, 0.0, m, -f.yv, restoring];
     (base, per_spin)
 }
 

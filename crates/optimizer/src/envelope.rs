@@ -194,7 +194,7 @@ pub fn minimize<F: EnvelopeFn>(
         f,
         evaluations: Cell::new(0),
     };
-    let best = search(&counted, envelope, grid);
+    let best = search(&counted, envelope, grid, f64::INFINITY);
     Minimum {
         point: best,
         evaluations: counted.evaluations.get(),
@@ -215,66 +215,82 @@ pub fn minimize_certified<F: EnvelopeFn>(
         f,
         evaluations: Cell::new(0),
     };
-    let coarse = search(&counted, envelope, grid);
-    let dense = search(&counted, envelope, grid.denser(CONFIRM_FACTOR));
+    let coarse = search(&counted, envelope, grid, f64::INFINITY);
+    // Only dense-grid minima below the coarse answer can change it.
+    let dense = search(
+        &counted,
+        envelope,
+        grid.denser(CONFIRM_FACTOR),
+        coarse.value,
+    );
     Minimum {
         point: lower(coarse, dense),
         evaluations: counted.evaluations.get(),
     }
 }
 
-/// Grid scan plus refinement of the lowest local minima.
+/// Grid scan plus refinement of the lowest local minima that lie below
+/// `below` (pass `∞` to refine every one). Returns the lowest point seen.
 fn search<F: EnvelopeFn>(
     counted: &Counted<F>,
     envelope: &Envelope,
     grid: GridSize,
+    below: f64,
 ) -> EnvelopePoint {
     let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
     let deltas: Vec<f64> =
         linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
     let cables: Vec<f64> =
         linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
-    let row = |&delta: &f64| -> Vec<f64> {
-        let flight = counted.system.flight(delta);
-        cables.iter().map(|&l| (counted.f)(&flight, l)).collect()
+    // Row-major: values[i * m + j] is at (deltas[i], cables[j]).
+    let mut values = vec![0.0; n * m];
+    let fill_row = |(i, row): (usize, &mut [f64])| {
+        let flight = counted.system.flight(deltas[i]);
+        for (v, &l) in row.iter_mut().zip(&cables) {
+            *v = (counted.f)(&flight, l);
+        }
     };
-    let values: Vec<Vec<f64>> = if n * m >= PARALLEL_POINTS {
-        deltas.par_iter().map(row).collect()
+    if n * m >= PARALLEL_POINTS {
+        values.par_chunks_mut(m).enumerate().for_each(fill_row);
     } else {
-        deltas.iter().map(row).collect()
-    };
+        values.chunks_mut(m).enumerate().for_each(fill_row);
+    }
     counted
         .evaluations
         .set(counted.evaluations.get() + (n * m) as u64);
 
-    let mut minima: Vec<(usize, usize)> = Vec::new();
-    for i in 0..n {
-        for j in 0..m {
-            let v = values[i][j];
-            let is_local_min = neighbours(i, j, n, m).all(|(a, b)| v <= values[a][b]);
-            if is_local_min {
-                minima.push((i, j));
-            }
+    let point = |k: usize| EnvelopePoint {
+        value: values[k],
+        drag_to_weight: deltas[k / m],
+        cable_length: cables[k % m],
+    };
+    let mut best = point(0);
+    // The lowest local minima below the bound, kept sorted.
+    let mut minima: Vec<usize> = Vec::with_capacity(REFINED_MINIMA + 1);
+    for (k, &v) in values.iter().enumerate() {
+        if v < best.value || best.value.is_nan() {
+            best = point(k);
+        }
+        if !(v < below) || minima.len() == REFINED_MINIMA && v >= values[minima[REFINED_MINIMA - 1]]
+        {
+            continue;
+        }
+        let (i, j) = (k / m, k % m);
+        let is_local_min = (i.saturating_sub(1)..=(i + 1).min(n - 1))
+            .all(|a| (j.saturating_sub(1)..=(j + 1).min(m - 1)).all(|b| v <= values[a * m + b]));
+        if is_local_min {
+            let at = minima.partition_point(|&q| values[q] <= v);
+            minima.insert(at, k);
+            minima.truncate(REFINED_MINIMA);
         }
     }
-    minima.sort_by(|a, b| values[a.0][a.1].total_cmp(&values[b.0][b.1]));
-    minima.truncate(REFINED_MINIMA);
 
-    let mut best = EnvelopePoint {
-        value: values[0][0],
-        drag_to_weight: deltas[0],
-        cable_length: cables[0],
-    };
-    for &(i, j) in &minima {
-        let at_grid = EnvelopePoint {
-            value: values[i][j],
-            drag_to_weight: deltas[i],
-            cable_length: cables[j],
-        };
-        best = lower(best, at_grid);
+    for &k in &minima {
+        let at_grid = point(k);
         if at_grid.value == f64::NEG_INFINITY {
             break;
         }
+        let (i, j) = (k / m, k % m);
         let rect = Rect {
             delta: (deltas[i.saturating_sub(1)], deltas[(i + 1).min(n - 1)]),
             cable: (cables[j.saturating_sub(1)], cables[(j + 1).min(m - 1)]),
@@ -282,13 +298,6 @@ fn search<F: EnvelopeFn>(
         best = lower(best, refine(counted, rect, at_grid, i, j, n, m));
     }
     best
-}
-
-/// Grid neighbours of `(i, j)`, diagonals included.
-fn neighbours(i: usize, j: usize, n: usize, m: usize) -> impl Iterator<Item = (usize, usize)> {
-    (i.saturating_sub(1)..=(i + 1).min(n - 1))
-        .flat_map(move |a| (j.saturating_sub(1)..=(j + 1).min(m - 1)).map(move |b| (a, b)))
-        .filter(move |&p| p != (i, j))
 }
 
 /// Refines a grid minimum at index `(i, j)` within the cells around it:

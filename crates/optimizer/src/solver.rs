@@ -332,15 +332,30 @@ impl<'a> Sizing<'a> {
     /// Worst-case margin of `mode` for a wheel, certified on the dense grid.
     fn certified(&self, mode: Mode, wheel: &Wheel) -> EnvelopePoint {
         let mass = self.problem.system.mass(wheel);
-        let f = |flight: &model::FlightCondition, l: f64| {
-            quartic_eta(&model::quartic(mode, &mass, flight, l))
-        };
-        let found = envelope::minimize_certified(
+        let (system, envelope, grid) = (
             &self.problem.system,
             &self.problem.envelope,
             self.settings.grid,
-            &f,
         );
+        // One closure per mode, so that each quartic inlines into the grid loop.
+        let found = match mode {
+            Mode::Lateral => envelope::minimize_certified(
+                system,
+                envelope,
+                grid,
+                &|flight: &model::FlightCondition, l: f64| {
+                    quartic_eta(&model::lateral_quartic(&mass, flight, l))
+                },
+            ),
+            Mode::Longitudinal => envelope::minimize_certified(
+                system,
+                envelope,
+                grid,
+                &|flight: &model::FlightCondition, l: f64| {
+                    quartic_eta(&model::longitudinal_quartic(&mass, flight, l))
+                },
+            ),
+        };
         self.count(found.evaluations);
         found.point
     }

@@ -25,7 +25,9 @@ pub fn quartic_eta(a: &[f64; 5]) -> f64 {
     if !(a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0 && a4 > 0.0) {
         return f64::NEG_INFINITY;
     }
-    1.0 - a0 * a3 / (a1 * a2) - a1 * a4 / (a2 * a3)
+    // 1 − a0a3/(a1a2) − a1a4/(a2a3) over one common denominator: one
+    // division instead of two.
+    1.0 - (a0 * a3 * a3 + a1 * a1 * a4) / (a1 * a2 * a3)
 }
 
 /// The normalised Hurwitz margin of a polynomial of any degree, and what
