@@ -330,9 +330,13 @@ fn certificates_are_confirmed_on_the_dense_grid() {
             &problem.system.flight(at.drag_to_weight),
             at.cable_length,
         ));
-        assert_eq!(
-            recomputed, at.value,
-            "the certificate names where its margin occurs"
+        // The solver evaluates η through the quartic per line of constant
+        // D/W; the two orders of operations round differently, by far
+        // less than 1e-13 of a margin that is at most 1.
+        assert!(
+            (recomputed - at.value).abs() < 1e-13,
+            "the certificate names where its margin occurs: {recomputed} vs {}",
+            at.value
         );
     }
 }

@@ -34,7 +34,7 @@ pub mod eom;
 pub mod quartic;
 pub mod system;
 
-pub use quartic::{Mode, lateral_quartic, longitudinal_quartic, quartic};
+pub use quartic::{Mode, QuarticInCable, lateral_quartic, longitudinal_quartic, quartic};
 pub use system::{
     Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape,
 };

@@ -85,3 +85,140 @@ pub fn quartic(mode: Mode, mass: &MassProperties, flight: &FlightCondition, l: f
         Mode::Longitudinal => longitudinal_quartic(mass, flight, l),
     }
 }
+
+/// A mode's quartic along a line of constant δ, as a function of the cable
+/// length: `base + per_inverse_length / l`, equal to Eq. (4) and to
+/// Eq. (3) divided by `l²` (a positive factor, which no margin sees).
+///
+/// With `a = l sin γ` and `h = l cos γ`, every coefficient of either
+/// quartic is, after that division, a constant plus a multiple of `1/l`.
+/// Working the constants out once per δ makes each cable length cost five
+/// multiply–adds, and shows that along such a line the Hurwitz margin
+/// `1 − (a0a3² + a1²a4)/(a1a2a3)` is a ratio of two affine functions of
+/// `1/l`, hence monotone in `l`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarticInCable {
+    /// The coefficients' constant parts.
+    pub base: [f64; 5],
+    /// Their parts proportional to `1/l`.
+    pub per_inverse_length: [f64; 5],
+}
+
+impl QuarticInCable {
+    /// The quartic of `mode` along δ = `flight.drag_to_weight`.
+    pub fn new(mode: Mode, mass: &MassProperties, flight: &FlightCondition) -> Self {
+        let f = flight;
+        let (m, drag) = (mass.m, -f.x0);
+        let (sin, cos) = (f.sin_gamma, f.cos_gamma);
+        match mode {
+            Mode::Lateral => {
+                let (c, s) = (mass.c_yaw, mass.h * mass.h / mass.a_roll);
+                QuarticInCable {
+                    base: [
+                        m * c,
+                        -f.yv * c,
+                        f.nv * m * f.u0 + s * m,
+                        f.nv * drag - s * f.yv,
+                        0.0,
+                    ],
+                    per_inverse_length: [
+                        0.0,
+                        0.0,
+                        c * drag / sin,
+                        0.0,
+                        (f.nv * f.u0 + s) * drag / sin,
+                    ],
+                }
+            }
+            Mode::Longitudinal => {
+                let b = mass.b_pitch;
+                let (sin2, cos2) = (sin * sin, cos * cos);
+                QuarticInCable {
+                    base: [
+                        m * b,
+                        -b * (sin2 * f.zw + cos2 * f.xu),
+                        -m * f.u0 * f.mw,
+                        cos2 * f.u0 * f.xu * f.mw + sin2 * f.mw * f.x0,
+                        0.0,
+                    ],
+                    per_inverse_length: [0.0, 0.0, -b * f.x0 / sin, 0.0, f.x0 * f.u0 * f.mw / sin],
+                }
+            }
+        }
+    }
+
+    /// The coefficients at cable length `l`.
+    #[inline]
+    pub fn at(&self, l: f64) -> [f64; 5] {
+        let u = 1.0 / l;
+        std::array::from_fn(|i| self.base[i] + self.per_inverse_length[i] * u)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::system::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
+
+    /// η of a quartic, written out here so the test leans on nothing else.
+    fn eta(a: [f64; 5]) -> f64 {
+        if a.iter().any(|&x| x <= 0.0) {
+            return f64::NEG_INFINITY;
+        }
+        (a[3] * (a[1] * a[2] - a[0] * a[3]) - a[1] * a[1] * a[4]) / (a[1] * a[2] * a[3])
+    }
+
+    #[test]
+    fn the_quartic_in_cable_is_the_quartic_up_to_a_positive_factor() {
+        let system = SlungLoad {
+            units: Units::Si,
+            load: Load {
+                length: 6.1,
+                width: 2.4,
+                height: 2.6,
+                weight: 44_000.0,
+                gyration: None,
+            },
+            aero: Aero {
+                reference_area: 6.0,
+                reference_length: 6.1,
+                cd: 0.7,
+                cl_alpha: 0.4,
+                cm_alpha: -0.8,
+                cy_beta: -1.3,
+                cn_beta: 0.25,
+                air_density: 1.2,
+            },
+        };
+        for (shape, fraction, radius, spin) in [
+            (WheelShape::Disk, 0.0, 0.0, 0.0),
+            (WheelShape::Disk, 0.05, 1.0, 80.0),
+            (WheelShape::Ring, 0.15, 1.2, 20.0),
+        ] {
+            let mass = system.mass(&Wheel {
+                shape,
+                fraction,
+                radius,
+                spin,
+            });
+            for delta in [0.005, 0.03, 0.1, 0.4] {
+                let flight = system.flight(delta);
+                for l in [3.0, 18.0, 45.0, 300.0, 5000.0] {
+                    for (mode, factor) in [(Mode::Lateral, 1.0), (Mode::Longitudinal, l * l)] {
+                        let direct = quartic(mode, &mass, &flight, l);
+                        let row = QuarticInCable::new(mode, &mass, &flight).at(l);
+                        for (d, r) in direct.iter().zip(row) {
+                            assert!(
+                                (d - factor * r).abs() <= 1e-12 * d.abs().max(1e-300),
+                                "{mode:?} δ {delta} l {l}: {d} vs {}",
+                                factor * r
+                            );
+                        }
+                        let (e1, e2) = (eta(direct), eta(row));
+                        assert!(e1 == e2 || (e1 - e2).abs() <= 1e-12, "{e1} vs {e2}");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -12,8 +12,9 @@ use std::cell::Cell;
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;
-use model::{FlightCondition, SlungLoad};
+use model::{FlightCondition, MassProperties, Mode, QuarticInCable, SlungLoad};
 use rayon::prelude::*;
+use stability::quartic_eta;
 
 use crate::problem::Envelope;
 
@@ -79,9 +80,36 @@ pub struct Minimum {
     pub evaluations: u64,
 }
 
-/// A function of the flight condition and the cable length.
-pub trait EnvelopeFn: Fn(&FlightCondition, f64) -> f64 + Sync {}
-impl<F: Fn(&FlightCondition, f64) -> f64 + Sync> EnvelopeFn for F {}
+/// A function on the envelope, evaluated one line of constant δ at a time,
+/// so that whatever depends only on δ is worked out once per line.
+pub trait EnvelopeFn: Sync {
+    /// The function along δ = `flight.drag_to_weight`, of the cable length.
+    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64;
+}
+
+/// Any function of the flight condition and the cable length.
+impl<F: Fn(&FlightCondition, f64) -> f64 + Sync> EnvelopeFn for F {
+    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64 {
+        move |l| self(&flight, l)
+    }
+}
+
+/// A mode's Hurwitz margin `η` for fixed inertias (seed Eqs. 3–5), each
+/// line of constant δ set up once ([`QuarticInCable`]).
+#[derive(Debug, Clone, Copy)]
+pub struct QuarticEta {
+    /// Which quartic.
+    pub mode: Mode,
+    /// The inertias (and wheel angular momentum).
+    pub mass: MassProperties,
+}
+
+impl EnvelopeFn for QuarticEta {
+    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64 {
+        let quartic = QuarticInCable::new(self.mode, &self.mass, &flight);
+        move |l| quartic_eta(&quartic.at(l))
+    }
+}
 
 /// The searched function, counting its evaluations.
 struct Counted<'a, F> {
@@ -95,7 +123,7 @@ impl<F: EnvelopeFn> Counted<'_, F> {
         self.evaluations.set(self.evaluations.get() + 1);
         let flight = self.system.flight(drag_to_weight);
         EnvelopePoint {
-            value: (self.f)(&flight, cable_length),
+            value: self.f.along(flight)(cable_length),
             drag_to_weight,
             cable_length,
         }
@@ -245,9 +273,11 @@ fn search<F: EnvelopeFn>(
     // Row-major: values[i * m + j] is at (deltas[i], cables[j]).
     let mut values = vec![0.0; n * m];
     let fill_row = |(i, row): (usize, &mut [f64])| {
-        let flight = counted.system.flight(deltas[i]);
+        let along = counted.f.along(counted.system.flight(deltas[i]));
         for (v, &l) in row.iter_mut().zip(&cables) {
-            *v = (counted.f)(&flight, l);
+            let x = along(l);
+            // A margin that cannot be computed is never safe.
+            *v = if x.is_nan() { f64::NEG_INFINITY } else { x };
         }
     };
     if n * m >= PARALLEL_POINTS {
@@ -264,15 +294,20 @@ fn search<F: EnvelopeFn>(
         drag_to_weight: deltas[k / m],
         cable_length: cables[k % m],
     };
-    let mut best = point(0);
-    // The lowest local minima below the bound, kept sorted.
+    let lowest = values
+        .iter()
+        .enumerate()
+        .fold(
+            (0, f64::INFINITY),
+            |(b, vb), (k, &v)| if v < vb { (k, v) } else { (b, vb) },
+        )
+        .0;
+    let mut best = point(lowest);
+    // The lowest local minima below the bound, kept sorted; on the dense
+    // grid few points pass the first test, so the scan stays cheap.
     let mut minima: Vec<usize> = Vec::with_capacity(REFINED_MINIMA + 1);
-    for (k, &v) in values.iter().enumerate() {
-        if v < best.value || best.value.is_nan() {
-            best = point(k);
-        }
-        if !(v < below) || minima.len() == REFINED_MINIMA && v >= values[minima[REFINED_MINIMA - 1]]
-        {
+    for (k, &v) in values.iter().enumerate().filter(|&(_, &v)| v < below) {
+        if minima.len() == REFINED_MINIMA && v >= values[minima[REFINED_MINIMA - 1]] {
             continue;
         }
         let (i, j) = (k / m, k % m);

@@ -20,7 +20,6 @@ use std::time::Instant;
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
 use model::{MassProperties, Mode, Wheel};
-use rayon::prelude::*;
 use stability::quartic_eta;
 
 use crate::cable::stable_cable_lengths;
@@ -286,7 +285,7 @@ impl<'a> Sizing<'a> {
                 points
                     .iter()
                     .map(|p| EnvelopePoint {
-                        value: f(&p.flight, p.cable_length),
+                        value: f.along(p.flight)(p.cable_length),
                         drag_to_weight: p.flight.drag_to_weight,
                         cable_length: p.cable_length,
                     })
@@ -337,25 +336,12 @@ impl<'a> Sizing<'a> {
             &self.problem.envelope,
             self.settings.grid,
         );
-        // One closure per mode, so that each quartic inlines into the grid loop.
-        let found = match mode {
-            Mode::Lateral => envelope::minimize_certified(
-                system,
-                envelope,
-                grid,
-                &|flight: &model::FlightCondition, l: f64| {
-                    quartic_eta(&model::lateral_quartic(&mass, flight, l))
-                },
-            ),
-            Mode::Longitudinal => envelope::minimize_certified(
-                system,
-                envelope,
-                grid,
-                &|flight: &model::FlightCondition, l: f64| {
-                    quartic_eta(&model::longitudinal_quartic(&mass, flight, l))
-                },
-            ),
-        };
+        let found = envelope::minimize_certified(
+            system,
+            envelope,
+            grid,
+            &envelope::QuarticEta { mode, mass },
+        );
         self.count(found.evaluations);
         found.point
     }
@@ -870,31 +856,40 @@ pub fn solve(
             })
             .collect()
     };
-    let mut designs: Vec<(f64, AtRadius)> = Vec::with_capacity(n);
-    let mut hint = None;
-    for &w in &fractions {
-        if let Some(d) = sizing.min_energy_verified(&mut set, w, hint) {
+    // The designs follow one another (each starts from its neighbour's
+    // radius); each is certified on another thread as soon as it is found.
+    let certified: std::sync::Mutex<Vec<(usize, FrontPoint)>> = Default::default();
+    let steps = AtomicU64::new(0);
+    let step = || {
+        let k = steps.fetch_add(1, Ordering::Relaxed) as usize + 1;
+        progress(k, 2 * n);
+    };
+    rayon::scope(|scope| {
+        let mut hint = None;
+        let mut last_energy = f64::INFINITY;
+        for (index, &w) in fractions.iter().enumerate() {
+            let design = sizing.min_energy_verified(&mut set, w, hint);
+            step();
+            let Some(d) = design else { continue };
             hint = Some(d.radius);
-            designs.push((w, d));
+            // ε-constraint: a heavier wheel that needs no less energy is dominated.
+            if d.energy >= last_energy {
+                continue;
+            }
+            last_energy = d.energy;
+            let (sizing, certified, step) = (&sizing, &certified, &step);
+            scope.spawn(move |_| {
+                let point = sizing.front_point(w, &d);
+                certified
+                    .lock()
+                    .expect("no panics hold the lock")
+                    .push((index, point));
+                step();
+            });
         }
-        progress(designs.len(), 2 * n);
-    }
-    // ε-constraint: a heavier wheel that needs no less energy is dominated.
-    let mut front: Vec<(f64, AtRadius)> = Vec::with_capacity(designs.len());
-    for (w, d) in designs {
-        if front.last().is_none_or(|(_, prev)| d.energy < prev.energy) {
-            front.push((w, d));
-        }
-    }
-    let done = AtomicU64::new(0);
-    let points: Vec<FrontPoint> = front
-        .par_iter()
-        .map(|(w, d)| {
-            let p = sizing.front_point(*w, d);
-            let k = done.fetch_add(1, Ordering::Relaxed) as usize + 1;
-            progress(n + k * n / front.len().max(1), 2 * n);
-            p
-        })
-        .collect();
+    });
+    let mut points = certified.into_inner().expect("no panics hold the lock");
+    points.sort_by_key(|&(index, _)| index);
+    let points: Vec<FrontPoint> = points.into_iter().map(|(_, p)| p).collect();
     Ok(finish(Status::Optimal, points))
 }
