@@ -22,8 +22,10 @@ use crate::problem::Envelope;
 const PARALLEL_POINTS: usize = 4096;
 /// How many of the grid's local minima are refined, lowest first.
 const REFINED_MINIMA: usize = 4;
-/// Relative position tolerance of the refinements.
-const POSITION_TOLERANCE: f64 = 1e-10;
+/// Relative position tolerance of the refinements: at a smooth minimum the
+/// value is then right to ~1e-16, and a minimum at an end of the range is
+/// the grid point itself.
+const POSITION_TOLERANCE: f64 = 1e-8;
 /// How much denser the confirming grid is along each axis.
 pub const CONFIRM_FACTOR: usize = 10;
 
@@ -257,6 +259,10 @@ pub fn minimize_certified<F: EnvelopeFn>(
     }
 }
 
+thread_local! {
+    static GRID: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 /// Grid scan plus refinement of the lowest local minima that lie below
 /// `below` (pass `∞` to refine every one). Returns the lowest point seen.
 fn search<F: EnvelopeFn>(
@@ -271,7 +277,11 @@ fn search<F: EnvelopeFn>(
     let cables: Vec<f64> =
         linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
     // Row-major: values[i * m + j] is at (deltas[i], cables[j]).
-    let mut values = vec![0.0; n * m];
+    // The grid's buffer is reused from the last search on this thread: a
+    // dense grid is 160 kB, and fresh pages cost more than filling them.
+    let mut values = GRID.with(|g| std::mem::take(&mut *g.borrow_mut()));
+    values.clear();
+    values.resize(n * m, 0.0);
     let fill_row = |(i, row): (usize, &mut [f64])| {
         let along = counted.f.along(counted.system.flight(deltas[i]));
         for (v, &l) in row.iter_mut().zip(&cables) {
@@ -332,6 +342,7 @@ fn search<F: EnvelopeFn>(
         };
         best = lower(best, refine(counted, rect, at_grid, i, j, n, m));
     }
+    GRID.with(|g| *g.borrow_mut() = values);
     best
 }
 

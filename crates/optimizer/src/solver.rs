@@ -599,34 +599,53 @@ impl<'a> Sizing<'a> {
         self.min_energy(Scope::Envelope, fraction, hint)
     }
 
-    /// Whether weight fraction `w` has a feasible design over the whole
-    /// envelope, learning critical points on the way.
-    fn feasible_verified(&self, set: &mut Vec<CriticalPoint>, fraction: f64) -> bool {
-        for _ in 0..EXCHANGE_ROUNDS {
-            let found = self.best_slack(Scope::Points(set), fraction);
-            if !found.feasible() {
-                return false;
-            }
-            if let Some(truth) = self.verify(set, fraction, &found) {
-                return truth.feasible();
-            }
+    /// The lightest weight fraction in `[from, hi]` that is feasible within
+    /// `scope`: `from` itself, or a scan upwards for a feasible fraction and
+    /// bisection below it; `None` when none of the scan is feasible.
+    fn lightest_within(&self, scope: Scope, from: f64, hi: f64) -> Option<f64> {
+        let feasible = |w: f64| self.best_slack(scope, w).feasible();
+        if feasible(from) {
+            return Some(from);
         }
-        self.best_slack(Scope::Envelope, fraction).feasible()
+        const STEPS: usize = 16;
+        let mut below = from;
+        for i in 1..=STEPS {
+            let w = from + (hi - from) * i as f64 / STEPS as f64;
+            if feasible(w) {
+                let (mut lo, mut up) = (below, w);
+                while up - lo > self.settings.weight_tolerance * up {
+                    let mid = 0.5 * (lo + up);
+                    if feasible(mid) { up = mid } else { lo = mid }
+                }
+                return Some(up);
+            }
+            below = w;
+        }
+        None
     }
 
-    /// Bisection for the lightest feasible weight fraction in `[lo, hi]`,
-    /// `hi` feasible and `lo` not.
-    fn lightest(&self, set: &mut Vec<CriticalPoint>, mut lo: f64, mut hi: f64) -> f64 {
-        let tol = self.settings.weight_tolerance;
-        while hi - lo > tol * hi {
-            let mid = 0.5 * (lo + hi);
-            if self.feasible_verified(set, mid) {
-                hi = mid;
-            } else {
-                lo = mid;
+    /// The lightest feasible weight fraction over the whole envelope, by the
+    /// exchange method: the lightest within the critical points found so
+    /// far can only be lighter than the true one, so when it is feasible
+    /// over the whole envelope it is the answer; when not, the points it
+    /// missed are learned and the search goes on above it.
+    fn lightest(&self, set: &mut Vec<CriticalPoint>) -> Option<f64> {
+        let bounds = self.problem.wheel.weight_fraction;
+        let mut from = bounds.lo;
+        for _ in 0..EXCHANGE_ROUNDS {
+            let w = self.lightest_within(Scope::Points(set), from, bounds.hi)?;
+            let found = self.best_slack(Scope::Points(set), w);
+            match self.verify(set, w, &found) {
+                Some(truth) if truth.feasible() => return Some(w),
+                // Infeasible with nothing new to learn: step past it.
+                Some(_) => from = w * (1.0 + self.settings.weight_tolerance),
+                None => from = w,
+            }
+            if from > bounds.hi {
+                return None;
             }
         }
-        hi
+        self.lightest_within(Scope::Envelope, from, bounds.hi)
     }
 
     fn front_point(&self, fraction: f64, design: &AtRadius) -> FrontPoint {
@@ -820,24 +839,7 @@ pub fn solve(
     // Envelope points known to be critical, shared by every weight: the
     // worst case rarely moves along the front.
     let mut set = sizing.corners();
-    // The lightest feasible wheel: a coarse scan upwards for a feasible
-    // fraction, then bisection below it.
-    let lightest = if sizing.feasible_verified(&mut set, bounds.lo) {
-        Some(bounds.lo)
-    } else {
-        let steps = 16;
-        let mut below = bounds.lo;
-        let mut found = None;
-        for i in 1..=steps {
-            let w = bounds.lo + (bounds.hi - bounds.lo) * i as f64 / steps as f64;
-            if sizing.feasible_verified(&mut set, w) {
-                found = Some(sizing.lightest(&mut set, below, w));
-                break;
-            }
-            below = w;
-        }
-        found
-    };
+    let lightest = sizing.lightest(&mut set);
     let Some(lightest) = lightest else {
         return Ok(finish(Status::Infeasible(sizing.diagnose()), Vec::new()));
     };

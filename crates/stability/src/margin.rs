@@ -21,13 +21,13 @@ use crate::roots::try_roots;
 #[inline]
 pub fn quartic_eta(a: &[f64; 5]) -> f64 {
     let [a0, a1, a2, a3, a4] = *a;
-    // `!(x > 0)` also rejects NaN.
-    if !(a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0 && a4 > 0.0) {
-        return f64::NEG_INFINITY;
-    }
+    // `x > 0` is false for NaN too. Combined with `&`, not `&&`, and
+    // selected at the end, so that grid loops can vectorise.
+    let positive = (a0 > 0.0) & (a1 > 0.0) & (a2 > 0.0) & (a3 > 0.0) & (a4 > 0.0);
     // 1 − a0a3/(a1a2) − a1a4/(a2a3) over one common denominator: one
     // division instead of two.
-    1.0 - (a0 * a3 * a3 + a1 * a1 * a4) / (a1 * a2 * a3)
+    let eta = 1.0 - (a0 * a3 * a3 + a1 * a1 * a4) / (a1 * a2 * a3);
+    if positive { eta } else { f64::NEG_INFINITY }
 }
 
 /// The normalised Hurwitz margin of a polynomial of any degree, and what
