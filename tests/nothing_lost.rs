@@ -1,0 +1,179 @@
+//! A failed run never destroys an earlier result: after a solve has written
+//! its front into a folder, a solve that fails — on a bad problem file, or
+//! because writing fails (injected with `SLUNGWHEEL_INJECT_WRITE_FAILURE`,
+//! the test hook of `report::atomic::write_all_or_nothing`, which fails
+//! after writing its temporaries and before renaming any) — leaves every
+//! file byte for byte as it was, and no temporary behind.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const EXAMPLE: &str = "problems/container-8x8x20.toml";
+const EXAMPLE_SI: &str = "problems/container-si.toml";
+const FRONT: [&str; 3] = ["front.csv", "front.json", "front.svg"];
+const INJECT: &str = report::atomic::INJECT_WRITE_FAILURE;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A fresh empty folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("slungwheel-lost-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&str], inject_write_failure: bool) -> Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_slungwheel"));
+    command.args(args).current_dir(root());
+    if inject_write_failure {
+        command.env(INJECT, "1");
+    } else {
+        command.env_remove(INJECT);
+    }
+    command.output().expect("binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// Every file in `dir` (hidden ones included) with its bytes.
+fn contents(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|entry| {
+            let entry = entry.unwrap();
+            let name = entry.file_name().to_string_lossy().into_owned();
+            (name, std::fs::read(entry.path()).unwrap_or_default())
+        })
+        .collect()
+}
+
+fn names(files: &BTreeMap<String, Vec<u8>>) -> Vec<&str> {
+    files.keys().map(String::as_str).collect()
+}
+
+fn solve_args<'a>(problem: &'a str, out: &'a Path, points: &'a str) -> Vec<&'a str> {
+    vec![
+        "solve",
+        problem,
+        "--out",
+        out.to_str().unwrap(),
+        "--points",
+        points,
+        "--quiet",
+    ]
+}
+
+/// Solves the example into `out` and returns what it wrote.
+fn first_result(out: &Path) -> BTreeMap<String, Vec<u8>> {
+    let ok = run(&solve_args(EXAMPLE, out, "4"), false);
+    assert_eq!(ok.status.code(), Some(0), "{}", stderr(&ok));
+    let before = contents(out);
+    assert_eq!(names(&before), FRONT);
+    before
+}
+
+#[test]
+fn a_solve_of_a_bad_file_leaves_the_earlier_front_untouched() {
+    let dir = scratch("bad-file");
+    let out = dir.join("out");
+    let before = first_result(&out);
+
+    let text = std::fs::read_to_string(root().join(EXAMPLE)).unwrap();
+    for (k, bad) in [
+        text.replace("weight = 10000.0", "weight = -1.0"),
+        text.replace("cd = 0.8", "cd = = 0.8"),
+        text[..text.len() / 2].to_owned(),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = dir.join(format!("bad-{k}.toml"));
+        std::fs::write(&path, bad).unwrap();
+        let failed = run(&solve_args(path.to_str().unwrap(), &out, "4"), false);
+        assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
+        assert!(!stderr(&failed).contains("panicked"));
+        assert_eq!(contents(&out), before, "bad file {k} changed the folder");
+    }
+}
+
+#[test]
+fn a_write_that_fails_after_the_temporaries_leaves_the_earlier_front_untouched() {
+    let dir = scratch("write-failure");
+    let out = dir.join("out");
+    let before = first_result(&out);
+
+    // A different problem and point count, so that a write that went
+    // through would have changed every file.
+    let failed = run(&solve_args(EXAMPLE_SI, &out, "3"), true);
+    assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
+    let message = stderr(&failed);
+    assert!(
+        message.contains("cannot write") && message.contains(INJECT),
+        "{message}"
+    );
+    assert!(!message.contains("panicked"), "{message}");
+    let after = contents(&out);
+    assert_eq!(
+        names(&after),
+        FRONT,
+        "a temporary was left behind or a file lost"
+    );
+    assert_eq!(after, before, "the failed write changed a file");
+
+    // The same run without the hook does replace them: the check above
+    // compared against a write that would have shown.
+    let ok = run(&solve_args(EXAMPLE_SI, &out, "3"), false);
+    assert_eq!(ok.status.code(), Some(0), "{}", stderr(&ok));
+    let replaced = contents(&out);
+    assert_eq!(names(&replaced), FRONT);
+    for name in FRONT {
+        assert_ne!(replaced[name], before[name], "{name} unchanged");
+    }
+}
+
+#[test]
+fn a_write_that_fails_into_a_new_folder_leaves_it_empty() {
+    let dir = scratch("new-folder");
+    let out = dir.join("out");
+    let failed = run(&solve_args(EXAMPLE, &out, "3"), true);
+    assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
+    // The folder may have been created for the temporaries, but nothing
+    // is left in it.
+    if out.exists() {
+        assert!(contents(&out).is_empty(), "{:?}", names(&contents(&out)));
+    }
+}
+
+#[test]
+fn curves_that_fail_to_write_leave_the_earlier_curves_untouched() {
+    let dir = scratch("curves");
+    let out = dir.join("out");
+    let args = |points: &'static str| {
+        vec![
+            "curves".to_owned(),
+            EXAMPLE.to_owned(),
+            "--points".to_owned(),
+            points.to_owned(),
+            "--out".to_owned(),
+            out.to_str().unwrap().to_owned(),
+        ]
+    };
+    let first: Vec<String> = args("6");
+    let first: Vec<&str> = first.iter().map(String::as_str).collect();
+    let ok = run(&first, false);
+    assert_eq!(ok.status.code(), Some(0), "{}", stderr(&ok));
+    let before = contents(&out);
+    assert_eq!(names(&before), ["curves.csv", "curves.svg"]);
+
+    let second: Vec<String> = args("9");
+    let second: Vec<&str> = second.iter().map(String::as_str).collect();
+    let failed = run(&second, true);
+    assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
+    assert_eq!(contents(&out), before);
+}
