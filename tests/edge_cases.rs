@@ -153,7 +153,7 @@ fn assert_longitudinal_floor_diagnosed(problem: &Problem, diagnosis: &Diagnosis)
             .map(|w| longitudinal_floor(problem, w, delta))
             .fold(f64::INFINITY, f64::min)
     };
-    for &(delta, cable) in &diagnosis.shortest_cables {
+    for &(delta, cable) in &diagnosis.shortest_cables() {
         let expected = longitudinal_floor(problem, &diagnosis.best_wheel, delta);
         assert!(
             (cable - expected).abs() <= 1e-6 * expected,
@@ -168,11 +168,16 @@ fn assert_longitudinal_floor_diagnosed(problem: &Problem, diagnosis: &Diagnosis)
     }
     assert_eq!(
         diagnosis
-            .shortest_cables
+            .shortest_cables()
             .iter()
             .map(|c| c.0)
             .collect::<Vec<_>>(),
-        [d.lo, d.hi]
+        // Each end of the D/W range once: a single D/W is one end.
+        if d.lo == d.hi {
+            vec![d.lo]
+        } else {
+            vec![d.lo, d.hi]
+        }
     );
     assert!(diagnosis.best_margin < diagnosis.required);
     assert!(diagnosis.best_margin.is_finite());

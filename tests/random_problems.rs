@@ -617,7 +617,7 @@ fn check_diagnosis(problem: &Problem, diagnosis: &Diagnosis) -> Result<(), TestC
     // `0` means "however short" down to the solver's scan, 1e-3 of the box.
     let load = &problem.system.load;
     let shortest_scanned = 1e-3 * load.length.max(load.width).max(load.height);
-    for &(delta, cable) in &diagnosis.shortest_cables {
+    for &(delta, cable) in &diagnosis.shortest_cables() {
         prop_assert!(
             inside(
                 delta,

@@ -6,7 +6,7 @@
 
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentRoot;
-use model::{Mode, SlungLoad, Wheel, quartic};
+use model::{Mode, QuarticInCable, SlungLoad, Wheel};
 use stability::quartic_eta;
 
 /// Scan points per decade of cable length: a margin that crossed twice
@@ -51,16 +51,14 @@ impl StableCables {
 /// The margin of one mode as a function of cable length, at fixed δ and wheel.
 #[derive(Clone, Copy)]
 struct MarginInLength {
-    mode: Mode,
-    mass: model::MassProperties,
-    flight: model::FlightCondition,
+    quartic: QuarticInCable,
     threshold: f64,
 }
 
 impl MarginInLength {
     /// `η(l) − threshold`; `−∞` where a coefficient is not positive.
     fn excess(&self, l: f64) -> f64 {
-        quartic_eta(&quartic(self.mode, &self.mass, &self.flight, l)) - self.threshold
+        quartic_eta(&self.quartic.at(l)) - self.threshold
     }
 }
 
@@ -83,9 +81,8 @@ pub fn stable_cable_lengths(
     threshold: f64,
 ) -> StableCables {
     let margin = MarginInLength {
-        mode,
-        mass: system.mass(wheel),
-        flight: system.flight(drag_to_weight),
+        // Scaled by 1/l² where Eq. (3) grows like l², so that no length overflows.
+        quartic: QuarticInCable::new(mode, &system.mass(wheel), &system.flight(drag_to_weight)),
         threshold,
     };
     let load = &system.load;

@@ -189,7 +189,7 @@ fn finite_for_search(v: f64) -> f64 {
     if v.is_nan() {
         f64::MAX
     } else {
-        v.max(-f64::MAX)
+        v.clamp(-f64::MAX, f64::MAX)
     }
 }
 
@@ -403,7 +403,12 @@ fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64)) -> Option<
         .configure(|state| state.max_iters(100))
         .run()
         .ok()?;
-    result.state.best_param
+    // A search over a line where the function is infinite throughout can
+    // end anywhere, NaN included; only a point of the line is an answer.
+    result
+        .state
+        .best_param
+        .filter(|t| t.is_finite() && lo <= *t && *t <= hi)
 }
 
 fn nelder_mead<F: EnvelopeFn>(
@@ -428,10 +433,11 @@ fn nelder_mead<F: EnvelopeFn>(
         .run()
     {
         Ok(result) => match result.state.best_param {
-            Some(x) => {
+            Some(x) if x.iter().all(|c| c.is_finite()) => {
                 let (d, l) = rect.clamp(x[0], x[1]);
                 counted.at(d, l)
             }
+            Some(_) => from,
             None => from,
         },
         Err(_) => from,

@@ -22,7 +22,7 @@ use argmin::solver::brent::BrentOpt;
 use model::{MassProperties, Mode, Wheel};
 use stability::quartic_eta;
 
-use crate::cable::stable_cable_lengths;
+use crate::cable::{StableCables, stable_cable_lengths};
 use crate::envelope::{self, EnvelopePoint, GridSize};
 use crate::problem::{MarginRequirement, Problem};
 use crate::spin::lateral_spin_interval;
@@ -146,9 +146,20 @@ pub struct Diagnosis {
     pub required: f64,
     /// The wheel that reaches `best_margin`.
     pub best_wheel: Wheel,
-    /// For the longitudinal floor: `(δ, shortest cable meeting the requirement)`
-    /// at each end of the D/W range, with the best wheel; empty otherwise.
-    pub shortest_cables: Vec<(f64, f64)>,
+    /// For the longitudinal mode: at each end of the D/W range, the cable
+    /// lengths that meet the requirement with the best wheel; empty otherwise.
+    pub stable_cables: Vec<(f64, StableCables)>,
+}
+
+impl Diagnosis {
+    /// `(δ, shortest cable meeting the requirement)` at each end of the D/W
+    /// range (`∞` when none does, `0` when every short one does).
+    pub fn shortest_cables(&self) -> Vec<(f64, f64)> {
+        self.stable_cables
+            .iter()
+            .map(|(delta, cables)| (*delta, cables.shortest()))
+            .collect()
+    }
 }
 
 /// How a solve ended.
@@ -348,9 +359,11 @@ impl<'a> Sizing<'a> {
 
     /// The longitudinal worst case, which depends on the wheel only through `B'`.
     fn longitudinal_worst(&self, scope: Scope, mass: &MassProperties) -> EnvelopePoint {
-        self.lowest(scope, &|flight: &model::FlightCondition, l: f64| {
-            quartic_eta(&model::longitudinal_quartic(mass, flight, l))
-        })
+        let margin = envelope::QuarticEta {
+            mode: Mode::Longitudinal,
+            mass: *mass,
+        };
+        self.lowest(scope, &margin)
     }
 
     /// The cheapest lateral spin at `(w, r)` and how feasible it is.
@@ -717,7 +730,9 @@ impl<'a> Sizing<'a> {
         if best_lon.value < self.longitudinal_min {
             let worst = self.certified(Mode::Longitudinal, &lon_wheel);
             let d = &self.problem.envelope.drag_to_weight;
-            let shortest_cables = [d.lo, d.hi]
+            // One entry when the range is a single D/W.
+            let ends: &[f64] = if d.lo == d.hi { &[d.lo] } else { &[d.lo, d.hi] };
+            let stable_cables = ends
                 .iter()
                 .map(|&delta| {
                     let cables = stable_cable_lengths(
@@ -727,7 +742,7 @@ impl<'a> Sizing<'a> {
                         delta,
                         self.longitudinal_min,
                     );
-                    (delta, cables.shortest())
+                    (delta, cables)
                 })
                 .collect();
             return Diagnosis {
@@ -736,7 +751,7 @@ impl<'a> Sizing<'a> {
                 best_margin: worst.value,
                 required: self.longitudinal_min,
                 best_wheel: lon_wheel,
-                shortest_cables,
+                stable_cables,
             };
         }
         // Lateral: the best worst-case margin over every allowed wheel, at
@@ -756,7 +771,7 @@ impl<'a> Sizing<'a> {
             best_margin: best.value.min(worst.value),
             required: self.lateral_min,
             best_wheel,
-            shortest_cables: Vec::new(),
+            stable_cables: Vec::new(),
         }
     }
 

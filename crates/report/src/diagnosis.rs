@@ -39,29 +39,68 @@ fn longitudinal_floor(problem: &Problem, diagnosis: &Diagnosis) -> String {
         prose(worst.cable_length),
         prose(diagnosis.required),
     );
+    let (floor_words, interval_words) = if plain_stability {
+        (
+            "shortest stable cable".to_owned(),
+            "Stable cables".to_owned(),
+        )
+    } else {
+        let margin = prose(diagnosis.required);
+        (
+            format!("shortest cable with margin ≥ {margin}"),
+            format!("Cables with margin ≥ {margin}"),
+        )
+    };
+    // The usual case, a floor on cable length, reads as "the shortest …";
+    // anything else (stable only below a length, or between two) is spelled out.
+    let only_floors = diagnosis.stable_cables.iter().all(|(_, cables)| {
+        cables.intervals.len() <= 1
+            && cables
+                .intervals
+                .iter()
+                .all(|&(lo, hi)| lo > 0.0 && hi.is_infinite())
+    });
     let per_drag: Vec<String> = diagnosis
-        .shortest_cables
+        .stable_cables
         .iter()
-        .map(|&(drag_to_weight, shortest)| {
-            let length = if shortest.is_infinite() || shortest.is_nan() {
-                "none".to_owned()
-            } else if shortest == 0.0 {
-                "any length".to_owned()
+        .map(|(drag_to_weight, cables)| {
+            let lengths = if only_floors {
+                match cables.intervals.first() {
+                    Some(&(lo, _)) => format!("{} {ft}", prose(lo)),
+                    None => "none".to_owned(),
+                }
             } else {
-                format!("{} {ft}", prose(shortest))
+                intervals_in_words(&cables.intervals, ft)
             };
-            format!("{length} at D/W {}", prose(drag_to_weight))
+            format!("{lengths} at D/W {}", prose(*drag_to_weight))
         })
         .collect();
     if !per_drag.is_empty() {
-        let what = if plain_stability {
-            "stable cable".to_owned()
+        if only_floors {
+            message.push_str(&format!(" The {floor_words} is {}.", and_list(&per_drag)));
         } else {
-            format!("cable with margin ≥ {}", prose(diagnosis.required))
-        };
-        message.push_str(&format!(" The shortest {what} is {}.", and_list(&per_drag)));
+            message.push_str(&format!(" {interval_words}: {}.", and_list(&per_drag)));
+        }
     }
     message
+}
+
+/// Stable cable intervals in words: "none", "shorter than 51.6 ft",
+/// "longer than 51.6 ft", "between 10 ft and 40 ft", joined by "or".
+fn intervals_in_words(intervals: &[(f64, f64)], ft: &str) -> String {
+    if intervals.is_empty() {
+        return "none".to_owned();
+    }
+    let words: Vec<String> = intervals
+        .iter()
+        .map(|&(lo, hi)| match (lo > 0.0, hi.is_finite()) {
+            (false, false) => "any length".to_owned(),
+            (false, true) => format!("shorter than {} {ft}", prose(hi)),
+            (true, false) => format!("longer than {} {ft}", prose(lo)),
+            (true, true) => format!("between {} {ft} and {} {ft}", prose(lo), prose(hi)),
+        })
+        .collect();
+    words.join(" or ")
 }
 
 /// Spin raises the lateral margin up to the tip-speed limit; the message

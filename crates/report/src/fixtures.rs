@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use model::{Mode, Wheel, WheelShape};
+use optimizer::cable::StableCables;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::{Active, Certificate, Diagnosis, FrontPoint, Solution, Status};
@@ -120,7 +121,20 @@ pub(crate) fn longitudinal_diagnosis() -> Diagnosis {
             radius: 3.5,
             spin: 0.0,
         },
-        shortest_cables: vec![(0.03, 51.62), (0.1, f64::INFINITY)],
+        stable_cables: vec![
+            (
+                0.03,
+                StableCables {
+                    intervals: vec![(51.62, f64::INFINITY)],
+                },
+            ),
+            (
+                0.1,
+                StableCables {
+                    intervals: Vec::new(),
+                },
+            ),
+        ],
     }
 }
 
@@ -140,6 +154,6 @@ pub(crate) fn lateral_diagnosis() -> Diagnosis {
             radius: 3.5,
             spin: 600.0 / 3.5,
         },
-        shortest_cables: Vec::new(),
+        stable_cables: Vec::new(),
     }
 }

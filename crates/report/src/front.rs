@@ -94,6 +94,8 @@ struct ShortestCableRecord {
     drag_to_weight: f64,
     /// `None` (JSON `null`) when no cable length is stable.
     cable_length: Option<f64>,
+    /// Every stable interval `[low, high]`, `high` `null` when unbounded.
+    stable_intervals: Vec<(f64, Option<f64>)>,
 }
 
 /// The unit of every dimensional quantity in the file, so that it explains
@@ -147,11 +149,19 @@ impl DiagnosisRecord {
         let wheel = &diagnosis.best_wheel;
         let shortest_cable = (diagnosis.mode == Mode::Longitudinal).then(|| {
             diagnosis
-                .shortest_cables
+                .stable_cables
                 .iter()
-                .map(|&(drag_to_weight, length)| ShortestCableRecord {
-                    drag_to_weight,
-                    cable_length: length.is_finite().then_some(length),
+                .map(|(drag_to_weight, cables)| {
+                    let length = cables.shortest();
+                    ShortestCableRecord {
+                        drag_to_weight: *drag_to_weight,
+                        cable_length: length.is_finite().then_some(length),
+                        stable_intervals: cables
+                            .intervals
+                            .iter()
+                            .map(|&(lo, hi)| (lo, hi.is_finite().then_some(hi)))
+                            .collect(),
+                    }
                 })
                 .collect()
         });
@@ -419,8 +429,8 @@ mod tests {
         assert_eq!(
             diagnosis["shortest_cable"],
             serde_json::json!([
-                { "drag_to_weight": 0.03, "cable_length": 51.62 },
-                { "drag_to_weight": 0.1, "cable_length": null },
+                { "drag_to_weight": 0.03, "cable_length": 51.62, "stable_intervals": [[51.62, null]] },
+                { "drag_to_weight": 0.1, "cable_length": null, "stable_intervals": [] },
             ])
         );
     }
