@@ -14,7 +14,6 @@ use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;
 use model::{FlightCondition, MassProperties, Mode, QuarticInCable, SlungLoad};
 use rayon::prelude::*;
-use stability::quartic_eta;
 
 use crate::problem::Envelope;
 
@@ -107,9 +106,30 @@ pub struct QuarticEta {
 }
 
 impl EnvelopeFn for QuarticEta {
+    /// Along a line of constant δ only `a2 = b2 + p2/l` and `a4 = p4/l` vary
+    /// ([`QuarticInCable`]), so `η = 1 − (a0a3² + a1²a4)/(a1a2a3)`, with
+    /// numerator and denominator multiplied by `l > 0`, is
+    /// `1 − (a0a3² l + a1² p4)/(a1a3 (b2 l + p2))`: two multiply–adds and a
+    /// division per cable length. Equal to [`stability::quartic_eta`] of the quartic.
     fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64 {
-        let quartic = QuarticInCable::new(self.mode, &self.mass, &flight);
-        move |l| quartic_eta(&quartic.at(l))
+        let QuarticInCable {
+            base: [a0, a1, b2, a3, b4],
+            per_inverse_length: [p0, p1, p2, p3, p4],
+        } = QuarticInCable::new(self.mode, &self.mass, &flight);
+        debug_assert!(p0 == 0.0 && p1 == 0.0 && p3 == 0.0 && b4 == 0.0);
+        // `x > 0` is false for NaN too; `&`, not `&&`, keeps the loop branch-free.
+        let constant_positive = (a0 > 0.0) & (a1 > 0.0) & (a3 > 0.0) & (p4 > 0.0);
+        let (numerator_slope, numerator_offset) = (a0 * a3 * a3, a1 * a1 * p4);
+        let scale = a1 * a3;
+        move |l| {
+            let a2_times_l = b2 * l + p2;
+            let eta = 1.0 - (numerator_slope * l + numerator_offset) / (scale * a2_times_l);
+            if constant_positive & (a2_times_l > 0.0) {
+                eta
+            } else {
+                f64::NEG_INFINITY
+            }
+        }
     }
 }
 
@@ -279,9 +299,13 @@ fn search<F: EnvelopeFn>(
     // Row-major: values[i * m + j] is at (deltas[i], cables[j]).
     // The grid's buffer is reused from the last search on this thread: a
     // dense grid is 160 kB, and fresh pages cost more than filling them.
-    let mut values = GRID.with(|g| std::mem::take(&mut *g.borrow_mut()));
-    values.clear();
-    values.resize(n * m, 0.0);
+    // Every element is written below, so stale contents need no clearing;
+    // the buffer only grows, since coarse and dense grids alternate.
+    let mut buffer = GRID.with(|g| std::mem::take(&mut *g.borrow_mut()));
+    if buffer.len() < n * m {
+        buffer.resize(n * m, 0.0);
+    }
+    let values = &mut buffer[..n * m];
     let fill_row = |(i, row): (usize, &mut [f64])| {
         let along = counted.f.along(counted.system.flight(deltas[i]));
         for (v, &l) in row.iter_mut().zip(&cables) {
@@ -342,7 +366,7 @@ fn search<F: EnvelopeFn>(
         };
         best = lower(best, refine(counted, rect, at_grid, i, j, n, m));
     }
-    GRID.with(|g| *g.borrow_mut() = values);
+    GRID.with(|g| *g.borrow_mut() = buffer);
     best
 }
 
@@ -449,6 +473,7 @@ mod tests {
     use super::*;
     use crate::problem::Range;
     use model::{Aero, Load, Units};
+    use stability::quartic_eta;
 
     fn system() -> SlungLoad {
         SlungLoad {
@@ -480,6 +505,35 @@ mod tests {
                 lo: 60.0,
                 hi: 150.0,
             },
+        }
+    }
+
+    #[test]
+    fn the_quartic_margin_along_a_line_is_the_quartics_margin() {
+        let system = system();
+        for (fraction, radius, spin) in [(0.0, 0.0, 0.0), (0.05, 3.0, 60.0), (0.2, 3.5, 400.0)] {
+            let wheel = model::Wheel {
+                shape: model::WheelShape::Disk,
+                fraction,
+                radius,
+                spin,
+            };
+            let mass = system.mass(&wheel);
+            for mode in Mode::ALL {
+                let margin = QuarticEta { mode, mass };
+                for delta in [0.001, 0.03, 0.1, 0.7] {
+                    let flight = system.flight(delta);
+                    let along = margin.along(flight);
+                    for l in [0.5, 20.0, 60.0, 150.0, 1e4, 1e9] {
+                        let direct = quartic_eta(&model::quartic(mode, &mass, &flight, l));
+                        let fast = along(l);
+                        assert!(
+                            direct == fast || (direct - fast).abs() <= 1e-12,
+                            "{mode:?} δ {delta} l {l}: {direct} vs {fast}"
+                        );
+                    }
+                }
+            }
         }
     }
 

@@ -37,15 +37,25 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
 /// temporary and before renaming any, cleaning up as on any failure, so
 /// that tests can check that a failed write loses nothing.
 pub fn write_all_or_nothing(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ReportError> {
-    let mut temporaries = Vec::with_capacity(files.len());
-    for (path, bytes) in files {
-        match write_temporary(path, bytes) {
-            Ok(temporary) => temporaries.push(temporary),
-            Err(error) => {
-                temporaries.iter().for_each(|temporary| discard(temporary));
-                return Err(error);
-            }
-        }
+    // Written side by side: each temporary waits for its fsync, and the
+    // file system can commit them together.
+    let written: Vec<Result<PathBuf, ReportError>> = std::thread::scope(|scope| {
+        let writers: Vec<_> = files
+            .iter()
+            .map(|(path, bytes)| scope.spawn(move || write_temporary(path, bytes)))
+            .collect();
+        writers
+            .into_iter()
+            .map(|writer| writer.join().expect("a writer thread does not panic"))
+            .collect()
+    });
+    let temporaries: Vec<PathBuf> = written
+        .iter()
+        .filter_map(|w| w.as_ref().ok().cloned())
+        .collect();
+    if let Some(error) = written.into_iter().find_map(Result::err) {
+        temporaries.iter().for_each(|temporary| discard(temporary));
+        return Err(error);
     }
     if std::env::var_os(INJECT_WRITE_FAILURE).is_some() {
         temporaries.iter().for_each(|temporary| discard(temporary));
