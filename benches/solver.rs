@@ -187,8 +187,11 @@ fn worst_case(c: &mut Criterion) {
     let grid = GridSize::default();
     let mut group = c.benchmark_group("envelope");
     for (mode, certified) in Mode::ALL.into_iter().zip(design.worst) {
-        let mass = design.mass;
-        let f = move |flight: &FlightCondition, l: f64| eta(mode, &mass, flight, l);
+        // The margin exactly as `solve` evaluates it.
+        let f = envelope::QuarticEta {
+            mode,
+            mass: design.mass,
+        };
         let search = envelope::minimize(&problem.system, &problem.envelope, grid, &f);
         let dense = envelope::minimize_certified(&problem.system, &problem.envelope, grid, &f);
         // The certificate is what `solve` reported for this wheel, and the

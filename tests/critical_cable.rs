@@ -15,26 +15,7 @@ const RELATIVE: f64 = 1e-9;
 
 /// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container.
 fn formats_example() -> SlungLoad {
-    SlungLoad {
-        units: Units::Imperial,
-        load: Load {
-            length: 20.0,
-            width: 8.0,
-            height: 8.0,
-            weight: 10_000.0,
-            gyration: None,
-        },
-        aero: Aero {
-            reference_area: 64.0,
-            reference_length: 20.0,
-            cd: 0.8,
-            cl_alpha: 0.5,
-            cm_alpha: -1.0,
-            cy_beta: -1.5,
-            cn_beta: 0.3,
-            air_density: 0.002377,
-        },
-    }
+    SlungLoad::seed_container()
 }
 
 /// The FORMATS example in SI units (m, N, kg/m³).

@@ -17,26 +17,7 @@ use stability::Poly;
 /// with the example's aerodynamics standing in for Poli & Cromack's data,
 /// which the seed uses but does not print.
 fn seed_container() -> SlungLoad {
-    SlungLoad {
-        units: Units::Imperial,
-        load: Load {
-            length: 20.0,
-            width: 8.0,
-            height: 8.0,
-            weight: 10_000.0,
-            gyration: None,
-        },
-        aero: Aero {
-            reference_area: 64.0,
-            reference_length: 20.0,
-            cd: 0.8,
-            cl_alpha: 0.5,
-            cm_alpha: -1.0,
-            cy_beta: -1.5,
-            cn_beta: 0.3,
-            air_density: 0.002377,
-        },
-    }
+    SlungLoad::seed_container()
 }
 
 /// `10^e` for `e` uniform in `lo..hi`: a value spread over decades.

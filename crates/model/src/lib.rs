@@ -14,15 +14,8 @@
 //! checked rather than trusted.
 //!
 //! ```
-//! use slungwheel_model::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
-//! let system = SlungLoad {
-//!     units: Units::Imperial,
-//!     load: Load { length: 20.0, width: 8.0, height: 8.0, weight: 10_000.0, gyration: None },
-//!     aero: Aero {
-//!         reference_area: 64.0, reference_length: 20.0, cd: 0.8, cl_alpha: 0.5,
-//!         cm_alpha: -1.0, cy_beta: -1.5, cn_beta: 0.3, air_density: 0.002377,
-//!     },
-//! };
+//! use slungwheel_model::{SlungLoad, Wheel};
+//! let system = SlungLoad::seed_container();
 //! let flight = system.flight(0.05);
 //! let mass = system.mass(&Wheel::none());
 //! let lateral = slungwheel_model::lateral_quartic(&mass, &flight, 100.0);

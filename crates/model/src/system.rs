@@ -289,6 +289,32 @@ pub struct FlightCondition {
 }
 
 impl SlungLoad {
+    /// The seed's 8×8×20 ft, 10 000 lbf container (uniform box) with the
+    /// aerodynamics of `problems/container-8x8x20.toml`, which stand in for
+    /// Poli & Cromack's data (the seed uses them but does not print them).
+    pub fn seed_container() -> Self {
+        SlungLoad {
+            units: Units::Imperial,
+            load: Load {
+                length: 20.0,
+                width: 8.0,
+                height: 8.0,
+                weight: 10_000.0,
+                gyration: None,
+            },
+            aero: Aero {
+                reference_area: 64.0,
+                reference_length: 20.0,
+                cd: 0.8,
+                cl_alpha: 0.5,
+                cm_alpha: -1.0,
+                cy_beta: -1.5,
+                cn_beta: 0.3,
+                air_density: 0.002377,
+            },
+        }
+    }
+
     /// Total mass `m = W/g`.
     pub fn total_mass(&self) -> f64 {
         self.load.weight / self.units.gravity()

@@ -10,9 +10,15 @@
 //! spin, the longitudinal margin). Over `w` the lightest feasible wheel is
 //! found by bisection, and the front is an ε-constraint sweep of wheel
 //! weight from it to the heaviest allowed, each point started from its
-//! neighbour's radius. Every point is then certified: each mode's worst
-//! margin over the continuous envelope, confirmed on a grid ten times
-//! denser.
+//! neighbour's radius.
+//!
+//! Worst cases over the envelope are found by the exchange method: the
+//! searches above see only the envelope points found critical so far, and
+//! each answer is then checked over the whole continuous envelope (grid
+//! and refinement, [`crate::envelope`]); a point it missed is learned and
+//! the answer sought again. Every front point is finally certified — each
+//! mode's worst margin over the continuous envelope, confirmed on a grid
+//! ten times denser — on another thread while the sweep goes on.
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;

@@ -112,30 +112,11 @@ pub fn lateral_spin_interval(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use model::{Aero, Load, SlungLoad, Units, Wheel, WheelShape};
+    use model::{SlungLoad, Wheel, WheelShape};
     use stability::quartic_eta;
 
     fn container() -> SlungLoad {
-        SlungLoad {
-            units: Units::Imperial,
-            load: Load {
-                length: 20.0,
-                width: 8.0,
-                height: 8.0,
-                weight: 10_000.0,
-                gyration: None,
-            },
-            aero: Aero {
-                reference_area: 64.0,
-                reference_length: 20.0,
-                cd: 0.8,
-                cl_alpha: 0.5,
-                cm_alpha: -1.0,
-                cy_beta: -1.5,
-                cn_beta: 0.3,
-                air_density: 0.002377,
-            },
-        }
+        SlungLoad::seed_container()
     }
 
     /// η at `s`, through the model's own quartic rather than the split.
