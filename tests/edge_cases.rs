@@ -573,12 +573,12 @@ fn when_the_box_alone_meets_the_margins_the_front_is_one_design_at_rest() {
 }
 
 #[test]
-fn absurdly_long_cables_get_the_verdict_of_the_closed_forms() {
-    // Up to 10⁵⁰ ft: nonsense physically, but a valid file, and no
-    // different from 10⁴ ft for the closed forms.
+fn the_longest_cables_allowed_get_the_verdict_of_the_closed_forms() {
+    // Up to the longest cable a file may give, 10⁵ box lengths (2·10⁶ ft):
+    // nonsense physically, and no different from 10⁴ ft for the closed forms.
     let problem = problem(&[(
         "cable_length = [60.0, 150.0]",
-        "cable_length = [3000.0, 1e50]",
+        "cable_length = [3000.0, 2e6]",
     )]);
     for delta in [0.03, 0.1] {
         assert!(lateral_bound(&problem, &Wheel::none(), delta) < 3000.0);
@@ -588,7 +588,7 @@ fn absurdly_long_cables_get_the_verdict_of_the_closed_forms() {
     let mass = problem.system.mass(&lightest);
     for delta in linspace(0.03, 0.1, 15) {
         let flight = problem.system.flight(delta);
-        for log_l in linspace(3000f64.log10(), 50.0, 200) {
+        for log_l in linspace(3000f64.log10(), 2e6f64.log10(), 200) {
             let l = 10f64.powf(log_l);
             for mode in Mode::ALL {
                 let margin = eta(&model::quartic(mode, &mass, &flight, l));

@@ -160,7 +160,7 @@ impl Problem {
             .one_of(&[Units::Imperial, Units::Si], Units::name)?;
         let load = read_load(&root.section("load", LOAD_KEYS)?)?;
         let aero = read_aero(&root.section("aero", AERO_KEYS)?)?;
-        let envelope = read_envelope(&root.section("envelope", ENVELOPE_KEYS)?)?;
+        let envelope = read_envelope(&root.section("envelope", ENVELOPE_KEYS)?, &load, units)?;
         let wheel = read_wheel(&root.section("wheel", WHEEL_KEYS)?, &load, units)?;
         let stability = read_stability(&root.section("stability", STABILITY_KEYS)?)?;
         let front = match root.optional("front") {
@@ -215,10 +215,38 @@ fn read_aero(aero: &Section) -> Result<Aero, ProblemError> {
     })
 }
 
-fn read_envelope(envelope: &Section) -> Result<Envelope, ProblemError> {
+/// The largest D/W accepted: beyond it the cable trails within 6° of the
+/// horizontal, which no slung-load flight does.
+pub const MAX_DRAG_TO_WEIGHT: f64 = 10.0;
+/// The longest cable accepted, in multiples of the box's largest dimension:
+/// far beyond any real sling, and inside the range in which stable cable
+/// lengths are searched (`cable` module) and margins stay representable.
+pub const MAX_CABLE_IN_BOX_LENGTHS: f64 = 1e5;
+
+fn read_envelope(envelope: &Section, load: &Load, units: Units) -> Result<Envelope, ProblemError> {
+    let delta_field = envelope.required("drag_to_weight")?;
+    let drag_to_weight = delta_field.positive_range()?;
+    if drag_to_weight.hi > MAX_DRAG_TO_WEIGHT {
+        return Err(delta_field.error(format!(
+            "high end {} is out of range; expected 0 < low <= high <= {MAX_DRAG_TO_WEIGHT} \
+             (beyond that the cable trails within 6° of the horizontal)",
+            Shown(drag_to_weight.hi)
+        )));
+    }
+    let cable_field = envelope.required("cable_length")?;
+    let cable_length = cable_field.positive_range()?;
+    let longest = MAX_CABLE_IN_BOX_LENGTHS * load.length.max(load.width).max(load.height);
+    if cable_length.hi > longest {
+        let unit = units.length();
+        return Err(cable_field.error(format!(
+            "high end {} {unit} is out of range; expected 0 < low <= high <= {longest} {unit} \
+             ({MAX_CABLE_IN_BOX_LENGTHS:e} times the box's largest dimension)",
+            Shown(cable_length.hi)
+        )));
+    }
     Ok(Envelope {
-        drag_to_weight: envelope.required("drag_to_weight")?.positive_range()?,
-        cable_length: envelope.required("cable_length")?.positive_range()?,
+        drag_to_weight,
+        cable_length,
     })
 }
 
@@ -235,7 +263,7 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
         return Err(radius_field.error(format!(
             "{} {unit} does not fit in the box: at most {max_radius} {unit} \
              (half the smaller of length and height, since the wheel spins about the y axis)",
-            radius.hi
+            Shown(radius.hi)
         )));
     }
 
@@ -245,13 +273,13 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
     if weight_fraction.lo < 0.0 {
         return Err(fraction_field.error(format!(
             "low end {} is out of range; {allowed}",
-            weight_fraction.lo
+            Shown(weight_fraction.lo)
         )));
     }
     if weight_fraction.hi >= 1.0 {
         return Err(fraction_field.error(format!(
             "high end {} is out of range; {allowed} (the wheel is part of the slung weight)",
-            weight_fraction.hi
+            Shown(weight_fraction.hi)
         )));
     }
 
@@ -498,7 +526,10 @@ impl<'a> Field<'a> {
         if allowed(number) {
             Ok(number)
         } else {
-            Err(self.error(format!("{number} is out of range; expected {description}")))
+            Err(self.error(format!(
+                "{} is out of range; expected {description}",
+                Shown(number)
+            )))
         }
     }
 
@@ -537,7 +568,8 @@ impl<'a> Field<'a> {
         if range.lo > range.hi {
             return Err(self.error(format!(
                 "range is reversed ({} > {}); expected [low, high] with low <= high",
-                range.lo, range.hi
+                Shown(range.lo),
+                Shown(range.hi)
             )));
         }
         Ok(range)
@@ -549,10 +581,25 @@ impl<'a> Field<'a> {
         if range.lo <= 0.0 {
             return Err(self.error(format!(
                 "low end {} is out of range; expected 0 < low <= high",
-                range.lo
+                Shown(range.lo)
             )));
         }
         Ok(range)
+    }
+}
+
+/// A number as a message shows it: plainly, or with an exponent when it is
+/// huge or tiny, so that `1e300` is not written out in 301 digits.
+struct Shown(f64);
+
+impl std::fmt::Display for Shown {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude == 0.0 || (1e-4..1e16).contains(&magnitude) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
     }
 }
 

@@ -607,3 +607,29 @@ fn non_positive_gyration() {
         "0 is out of range; expected a number > 0",
     );
 }
+
+#[test]
+fn cable_longer_than_any_sling() {
+    let text = edited(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [60.0, 1e50]",
+    );
+    assert_message(
+        &text,
+        "envelope.cable_length: high end 1e50 ft is out of range; expected 0 < low <= high <= 2000000 ft \
+         (1e5 times the box's largest dimension)",
+    );
+}
+
+#[test]
+fn drag_to_weight_beyond_any_flight() {
+    let text = edited(
+        "drag_to_weight = [0.03, 0.10]",
+        "drag_to_weight = [0.03, 20.0]",
+    );
+    assert_message(
+        &text,
+        "envelope.drag_to_weight: high end 20 is out of range; expected 0 < low <= high <= 10 \
+         (beyond that the cable trails within 6° of the horizontal)",
+    );
+}
