@@ -140,7 +140,15 @@ struct Counted<'a, F> {
     evaluations: Cell<u64>,
 }
 
-impl<F: EnvelopeFn> Counted<'_, F> {
+impl<'a, F: EnvelopeFn> Counted<'a, F> {
+    fn new(system: &'a SlungLoad, f: &'a F) -> Self {
+        Counted {
+            system,
+            f,
+            evaluations: Cell::new(0),
+        }
+    }
+
     fn at(&self, drag_to_weight: f64, cable_length: f64) -> EnvelopePoint {
         self.evaluations.set(self.evaluations.get() + 1);
         let flight = self.system.flight(drag_to_weight);
@@ -239,11 +247,7 @@ pub fn minimize<F: EnvelopeFn>(
     grid: GridSize,
     f: &F,
 ) -> Minimum {
-    let counted = Counted {
-        system,
-        f,
-        evaluations: Cell::new(0),
-    };
+    let counted = Counted::new(system, f);
     let best = search(&counted, envelope, grid, f64::INFINITY);
     Minimum {
         point: best,
@@ -260,11 +264,7 @@ pub fn minimize_certified<F: EnvelopeFn>(
     grid: GridSize,
     f: &F,
 ) -> Minimum {
-    let counted = Counted {
-        system,
-        f,
-        evaluations: Cell::new(0),
-    };
+    let counted = Counted::new(system, f);
     let coarse = search(&counted, envelope, grid, f64::INFINITY);
     // Only dense-grid minima below the coarse answer can change it.
     let dense = search(

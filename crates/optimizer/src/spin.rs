@@ -119,6 +119,16 @@ mod tests {
         SlungLoad::seed_container()
     }
 
+    /// A 500 lbf, 3 ft disk at rest (its spin is what the tests vary).
+    fn disk_of_500_lbf() -> Wheel {
+        Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.05,
+            radius: 3.0,
+            spin: 0.0,
+        }
+    }
+
     /// η at `s`, through the model's own quartic rather than the split.
     fn eta_at(system: &SlungLoad, wheel: Wheel, delta: f64, l: f64, s: f64) -> f64 {
         let mut mass = system.mass(&wheel);
@@ -129,12 +139,7 @@ mod tests {
     #[test]
     fn interval_ends_meet_the_margin_exactly_and_the_inside_exceeds_it() {
         let system = container();
-        let wheel = Wheel {
-            shape: WheelShape::Disk,
-            fraction: 0.05,
-            radius: 3.0,
-            spin: 0.0,
-        };
+        let wheel = disk_of_500_lbf();
         let mass = system.mass(&wheel);
         for &(delta, l, c) in &[(0.03, 60.0, 0.01), (0.1, 40.0, 0.05), (0.05, 40.0, 0.02)] {
             let iv = lateral_spin_interval(&mass, &system.flight(delta), l, c);
@@ -156,12 +161,7 @@ mod tests {
     #[test]
     fn no_spin_is_needed_where_the_box_alone_meets_the_margin() {
         let system = container();
-        let wheel = Wheel {
-            shape: WheelShape::Disk,
-            fraction: 0.05,
-            radius: 3.0,
-            spin: 0.0,
-        };
+        let wheel = disk_of_500_lbf();
         let mass = system.mass(&wheel);
         let iv = lateral_spin_interval(&mass, &system.flight(0.1), 150.0, 0.05);
         assert_eq!(iv.lo, 0.0);
@@ -172,12 +172,7 @@ mod tests {
     #[test]
     fn a_margin_above_the_peak_has_no_spin() {
         let system = container();
-        let mass = system.mass(&Wheel {
-            shape: WheelShape::Disk,
-            fraction: 0.05,
-            radius: 3.0,
-            spin: 0.0,
-        });
+        let mass = system.mass(&disk_of_500_lbf());
         let iv = lateral_spin_interval(&mass, &system.flight(0.03), 60.0, 0.9);
         assert!(iv.is_empty());
     }
