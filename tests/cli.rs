@@ -3,28 +3,16 @@
 //! `curves` and `modes`.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use model::{Mode, Wheel, WheelShape};
 use optimizer::problem::Problem;
 use stability::quartic_eta;
 
-const EXAMPLE: &str = "problems/container-8x8x20.toml";
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
+mod common;
+use common::{EXAMPLE, root, run, scratch, stderr, stdout};
 
 fn example_text() -> String {
     std::fs::read_to_string(root().join(EXAMPLE)).expect("example exists")
-}
-
-/// A fresh empty folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("slungwheel-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 /// The example with `from` replaced by `to` (which must occur once), written to `dir`.
@@ -38,22 +26,6 @@ fn edited_example(dir: &Path, from: &str, to: &str) -> PathBuf {
     let path = dir.join("problem.toml");
     std::fs::write(&path, text.replace(from, to)).unwrap();
     path
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_slungwheel"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 fn json(path: &Path) -> serde_json::Value {

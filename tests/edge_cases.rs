@@ -7,18 +7,12 @@
 //! grid of wheels, with the seed's Eq. (5) evaluated on the model's
 //! quartics (which `seed_equations.rs` proves against the seed's matrices).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
 use model::{Mode, Wheel};
 use optimizer::problem::{MarginRequirement, Problem};
 use optimizer::{Diagnosis, FrontPoint, Solution, SolveSettings, Status};
 
-const EXAMPLE: &str = "problems/container-8x8x20.toml";
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
+mod common;
+use common::{EXAMPLE, root, run, scratch};
 
 /// The example problem with each `(from, to)` replaced; `from` must occur once.
 fn edited(edits: &[(&str, &str)]) -> String {
@@ -251,22 +245,6 @@ fn some_wheel_meets(problem: &Problem, fraction: f64, n: usize) -> bool {
         linspace(0.0, b.max_tip_speed / radius, 81)
             .any(|spin| meets_both(problem, &wheel(problem, fraction, radius, spin), n))
     })
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_slungwheel"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("binary runs")
-}
-
-/// A fresh empty folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("slungwheel-edge-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 #[test]

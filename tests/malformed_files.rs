@@ -16,6 +16,9 @@ use std::time::{Duration, Instant};
 use optimizer::error::ProblemError;
 use optimizer::problem::{MarginRequirement, Problem, Range};
 
+mod common;
+use common::root;
+
 /// Mutants read in process, per shipped file.
 const MUTANTS_PER_FILE: usize = 10_000;
 /// Mutants also run through the binary, over all files.
@@ -49,10 +52,6 @@ impl Rng {
     fn chance(&mut self, one_in: usize) -> bool {
         self.below(one_in) == 0
     }
-}
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// The shipped problem files, by name.

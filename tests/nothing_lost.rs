@@ -6,39 +6,25 @@
 //! file byte for byte as it was, and no temporary behind.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
+
+mod common;
+use common::{command, root, scratch, stderr};
 
 const EXAMPLE: &str = "problems/container-8x8x20.toml";
 const EXAMPLE_SI: &str = "problems/container-si.toml";
 const FRONT: [&str; 3] = ["front.csv", "front.json", "front.svg"];
 const INJECT: &str = report::atomic::INJECT_WRITE_FAILURE;
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// A fresh empty folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("slungwheel-lost-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 fn run(args: &[&str], inject_write_failure: bool) -> Output {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_slungwheel"));
-    command.args(args).current_dir(root());
+    let mut command = command(args);
     if inject_write_failure {
         command.env(INJECT, "1");
     } else {
         command.env_remove(INJECT);
     }
     command.output().expect("binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 /// Every file in `dir` (hidden ones included) with its bytes.
