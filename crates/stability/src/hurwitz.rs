@@ -80,19 +80,11 @@ pub fn is_hurwitz(a: &[f64]) -> bool {
     true
 }
 
-/// The quartic's third Hurwitz determinant, seed Eq. (5):
-/// `Δ3 = a3(a1a2 − a0a3) − a1²a4`.
-///
-/// With `a0 > 0`, the quartic is stable iff every `ai > 0` and `Δ3 > 0`.
-pub fn quartic_delta3(a: &[f64; 5]) -> f64 {
-    let [a0, a1, a2, a3, a4] = *a;
-    a3 * (a1 * a2 - a0 * a3) - a1 * a1 * a4
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::poly::Poly;
+    use crate::regions::quartic_delta3;
     use proptest::prelude::*;
 
     #[test]

@@ -44,16 +44,26 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod dual;
 pub mod error;
 pub mod hurwitz;
+pub mod interval;
 pub mod margin;
 pub mod poly;
+pub mod regions;
 pub mod roots;
+pub mod scalar;
+pub mod spin_poly;
 
+pub use dual::Dual;
 pub use error::StabilityError;
-pub use hurwitz::{hurwitz_matrix, hurwitz_minors, is_hurwitz, quartic_delta3};
+pub use hurwitz::{hurwitz_matrix, hurwitz_minors, is_hurwitz};
+pub use interval::Interval;
 pub use margin::{
     Failure, HurwitzMargin, MarginKind, decay_rate, hurwitz_margin, min_damping, quartic_eta,
 };
 pub use poly::Poly;
+pub use regions::{Condition, quartic_delta3};
 pub use roots::{Root, roots, try_roots};
+pub use scalar::{Real, Ring};
+pub use spin_poly::SpinPoly;
