@@ -24,9 +24,11 @@
 #![warn(missing_docs)]
 
 pub mod eom;
+pub mod family;
 pub mod quartic;
 pub mod system;
 
+pub use family::{AeroConstants, Inertias, Quartic, Scales};
 pub use quartic::{Mode, QuarticInCable, lateral_quartic, longitudinal_quartic, quartic};
 pub use system::{
     Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape,

@@ -1,13 +1,17 @@
-//! The characteristic quartics, seed Eqs. (3) and (4).
+//! The characteristic quartics, Eqs. (3) and (4), in the problem's units,
+//! from the one expansion in [`crate::family`].
 
+use stability::SpinPoly;
+
+use crate::family::{self, Inertias};
 use crate::system::{FlightCondition, MassProperties};
 
 /// One of the two uncoupled motions of the slung load.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Mode {
-    /// Sway, yaw and roll: seed Eq. (4); the wheel's spin enters here.
+    /// Sway, yaw and roll: Eq. (4); the wheel's spin enters here.
     Lateral,
-    /// Surge, heave and pitch: seed Eq. (3); spin does not enter.
+    /// Surge, heave and pitch: Eq. (3); spin does not enter.
     Longitudinal,
 }
 
@@ -24,57 +28,52 @@ impl Mode {
     }
 }
 
-/// Longitudinal quartic, seed Eq. (3) with `B → B' = Bb + C1`, for cable
+/// `s = H²/A'` of the wheel in `mass`.
+fn gyroscopic_stiffness(mass: &MassProperties) -> f64 {
+    if mass.a_roll > 0.0 {
+        mass.h * mass.h / mass.a_roll
+    } else {
+        0.0
+    }
+}
+
+/// Longitudinal quartic, Eq. (3) with `B → B' = Bb + C1`, for cable
 /// length `l`; coefficients `[a0, …, a4]`, highest power of λ first.
 #[inline]
 pub fn longitudinal_quartic(mass: &MassProperties, flight: &FlightCondition, l: f64) -> [f64; 5] {
-    let f = flight;
-    let b = mass.b_pitch;
-    let a = l * f.sin_gamma;
-    let h = l * f.cos_gamma;
-    let (a2, h2, l2) = (a * a, h * h, l * l);
-    let l2_over_a = l2 / a;
-    [
-        mass.m * b * l2,
-        -(a2 * b * f.zw + h2 * b * f.xu),
-        -(l2 * mass.m * f.u0 * f.mw + l2_over_a * b * f.x0),
-        h2 * f.u0 * f.xu * f.mw + a2 * f.mw * f.x0,
-        l2_over_a * f.x0 * f.u0 * f.mw,
-    ]
+    let q = family::longitudinal(&Inertias::from(mass), flight, 1.0 / l);
+    q.a.map(|c| c * l * l)
 }
 
-/// Lateral quartic, seed Eq. (4), for cable length `l`; coefficients
+/// Lateral quartic, Eq. (4), for cable length `l`; coefficients
 /// `[a0, …, a4]`, highest power of λ first.
 #[inline]
 pub fn lateral_quartic(mass: &MassProperties, flight: &FlightCondition, l: f64) -> [f64; 5] {
-    let (base, per_spin) = lateral_quartic_split(mass, flight, l);
-    let s = mass.h * mass.h / mass.a_roll;
-    std::array::from_fn(|i| base[i] + s * per_spin[i])
+    family::lateral(
+        &Inertias::from(mass),
+        flight,
+        1.0 / l,
+        gyroscopic_stiffness(mass),
+    )
+    .a
 }
 
 /// The lateral quartic split as `base + s · per_spin` with `s = H²/A'`:
 /// every coefficient of Eq. (4) is affine in the wheel's `H²/A'` at fixed
-/// inertias, flight condition and cable. The optimizer uses this to find
-/// the spins that meet a margin without searching over them.
-#[inline]
+/// inertias, flight condition and cable.
 pub fn lateral_quartic_split(
     mass: &MassProperties,
     flight: &FlightCondition,
     l: f64,
 ) -> ([f64; 5], [f64; 5]) {
-    let f = flight;
-    let (m, c) = (mass.m, mass.c_yaw);
-    // −X0/a = D/a, the cable's restoring stiffness per unit sway.
-    let restoring = -f.x0 / (l * f.sin_gamma);
-    let base = [
-        m * c,
-        -f.yv * c,
-        restoring * c + f.nv * m * f.u0,
-        -f.nv * f.x0,
-        f.nv * f.u0 * restoring,
-    ];
-    let per_spin = [0.0, 0.0, m, -f.yv, restoring];
-    (base, per_spin)
+    let lift = |x: f64| SpinPoly::<2>::affine(x, 0.0);
+    let q = family::lateral(
+        &Inertias::from(mass).map(lift),
+        &flight.map(lift),
+        lift(1.0 / l),
+        SpinPoly::affine(0.0, 1.0),
+    );
+    (q.a.map(|c| c.coeffs[0]), q.a.map(|c| c.coeffs[1]))
 }
 
 /// The quartic of `mode`.
@@ -107,43 +106,17 @@ pub struct QuarticInCable {
 impl QuarticInCable {
     /// The quartic of `mode` along δ = `flight.drag_to_weight`.
     pub fn new(mode: Mode, mass: &MassProperties, flight: &FlightCondition) -> Self {
-        let f = flight;
-        let (m, drag) = (mass.m, -f.x0);
-        let (sin, cos) = (f.sin_gamma, f.cos_gamma);
-        match mode {
-            Mode::Lateral => {
-                let (c, s) = (mass.c_yaw, mass.h * mass.h / mass.a_roll);
-                QuarticInCable {
-                    base: [
-                        m * c,
-                        -f.yv * c,
-                        f.nv * m * f.u0 + s * m,
-                        f.nv * drag - s * f.yv,
-                        0.0,
-                    ],
-                    per_inverse_length: [
-                        0.0,
-                        0.0,
-                        c * drag / sin,
-                        0.0,
-                        (f.nv * f.u0 + s) * drag / sin,
-                    ],
-                }
-            }
-            Mode::Longitudinal => {
-                let b = mass.b_pitch;
-                let (sin2, cos2) = (sin * sin, cos * cos);
-                QuarticInCable {
-                    base: [
-                        m * b,
-                        -b * (sin2 * f.zw + cos2 * f.xu),
-                        -m * f.u0 * f.mw,
-                        cos2 * f.u0 * f.xu * f.mw + sin2 * f.mw * f.x0,
-                        0.0,
-                    ],
-                    per_inverse_length: [0.0, 0.0, -b * f.x0 / sin, 0.0, f.x0 * f.u0 * f.mw / sin],
-                }
-            }
+        // Expanded in u = 1/l, in which every coefficient is affine.
+        let lift = |x: f64| SpinPoly::<2>::affine(x, 0.0);
+        let (i, f) = (Inertias::from(mass).map(lift), flight.map(lift));
+        let u = SpinPoly::affine(0.0, 1.0);
+        let q = match mode {
+            Mode::Lateral => family::lateral(&i, &f, u, lift(gyroscopic_stiffness(mass))),
+            Mode::Longitudinal => family::longitudinal(&i, &f, u),
+        };
+        QuarticInCable {
+            base: q.a.map(|c| c.coeffs[0]),
+            per_inverse_length: q.a.map(|c| c.coeffs[1]),
         }
     }
 

@@ -1,7 +1,9 @@
 //! The physical system: units, the box, the wheel, the aerodynamics, and
-//! what follows from them at a flight condition (DESIGN §1).
+//! what follows from them at a flight condition.
 
 use serde::{Deserialize, Serialize};
+
+use crate::family::{AeroConstants, Inertias, Scales};
 
 /// The unit system of a problem; everything inside is consistent in it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -106,15 +108,22 @@ pub struct Load {
 impl Load {
     /// Squared radii of gyration `(kx², ky², kz²)` of the box without wheel.
     pub fn gyration_squared(&self) -> [f64; 3] {
+        self.gyration_squared_in()
+    }
+
+    /// [`Load::gyration_squared`] in any number type.
+    pub fn gyration_squared_in<T: stability::Real>(&self) -> [T; 3] {
+        let k = T::from_f64;
         match self.gyration {
-            Some([kx, ky, kz]) => [kx * kx, ky * ky, kz * kz],
+            Some(radii) => radii.map(|r| k(r) * k(r)),
             None => {
-                let (lx2, ly2, lz2) = (
-                    self.length * self.length,
-                    self.width * self.width,
-                    self.height * self.height,
-                );
-                [(ly2 + lz2) / 12.0, (lx2 + lz2) / 12.0, (lx2 + ly2) / 12.0]
+                let [lx2, ly2, lz2] = [self.length, self.width, self.height].map(|x| k(x) * k(x));
+                let twelve = k(12.0);
+                [
+                    (ly2 + lz2) / twelve,
+                    (lx2 + lz2) / twelve,
+                    (lx2 + ly2) / twelve,
+                ]
             }
         }
     }
@@ -257,35 +266,51 @@ impl MassProperties {
 }
 
 /// Everything at one drag-to-weight ratio δ that does not depend on the
-/// cable or the wheel: steady flight and the stability derivatives
-/// (per unit velocity, DESIGN §1). Steady state has α = β = 0, so
-/// `Z0 = Zu = Mu = Lv = Xw = 0`.
+/// cable or the wheel: steady flight and the stability derivatives (per
+/// unit velocity). Steady state has α = β = 0, so `Z0 = Zu = Mu = Lv = Xw
+/// = 0`. Generic over the number type so that proofs can enclose it
+/// ([`crate::family`]); `f64` by default.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FlightCondition {
+pub struct FlightCondition<T = f64> {
     /// δ = D/W.
-    pub drag_to_weight: f64,
+    pub drag_to_weight: T,
     /// Drag `D = δW`.
-    pub drag: f64,
+    pub drag: T,
     /// Dynamic pressure `q = D/(S CD)`.
-    pub dynamic_pressure: f64,
+    pub dynamic_pressure: T,
     /// Speed `U0 = sqrt(2q/ρ)`.
-    pub u0: f64,
+    pub u0: T,
     /// `sin γ`, the cable's trail angle from the vertical (`tan γ = δ`).
-    pub sin_gamma: f64,
+    pub sin_gamma: T,
     /// `cos γ`.
-    pub cos_gamma: f64,
+    pub cos_gamma: T,
+    /// `sin² γ = δ²/(1 + δ²)`.
+    pub sin2_gamma: T,
+    /// `cos² γ = 1/(1 + δ²)`.
+    pub cos2_gamma: T,
+    /// Steady cable tension `T0 = W sqrt(1 + δ²)`: the cable's restoring
+    /// stiffness per unit sway is `T0/l = −X0/a`.
+    pub tension: T,
+    /// `D/U0 = qS CD/U0`: `−Xu/2`.
+    pub drag_per_velocity: T,
     /// `X0 = −D`.
-    pub x0: f64,
+    pub x0: T,
     /// `Xu = −2D/U0`.
-    pub xu: f64,
+    pub xu: T,
     /// `Zw = −qS(CLα + CD)/U0`.
-    pub zw: f64,
+    pub zw: T,
     /// `Mw = qS c̄ Cmα/U0`.
-    pub mw: f64,
+    pub mw: T,
     /// `Yv = qS CYβ/U0`.
-    pub yv: f64,
+    pub yv: T,
     /// `Nv = qS b Cnβ/U0`.
-    pub nv: f64,
+    pub nv: T,
+    /// `qS CLα/U0`: the lift-curve part of `Zw`, the factor that decides
+    /// the longitudinal Eq. (5) (zero exactly when `CLα = 0`).
+    pub lift: T,
+    /// `−Yv U0 − D = qS(−CYβ − CD)`: side force beyond drag, the factor
+    /// that decides the lateral Eq. (5) (zero exactly when `CYβ = −CD`).
+    pub side_excess: T,
 }
 
 impl SlungLoad {
@@ -320,47 +345,29 @@ impl SlungLoad {
         self.load.weight / self.units.gravity()
     }
 
-    /// Inertias of box and wheel (DESIGN §1).
+    /// Inertias of box and wheel.
     pub fn mass(&self, wheel: &Wheel) -> MassProperties {
-        let m = self.total_mass();
-        let m1 = wheel.fraction * m;
-        let mb = m - m1;
-        let [kx2, ky2, kz2] = self.load.gyration_squared();
-        let r2 = wheel.radius * wheel.radius;
-        let c1 = wheel.shape.polar_factor() * m1 * r2;
-        let a1 = wheel.shape.transverse_factor() * m1 * r2;
+        let i: Inertias<f64> = crate::family::inertias(
+            self,
+            wheel.shape,
+            wheel.fraction,
+            wheel.radius,
+            &Scales::PHYSICAL,
+        );
         MassProperties {
-            m,
-            m1,
-            c1,
-            a_roll: mb * kx2 + a1,
-            b_pitch: mb * ky2 + c1,
-            c_yaw: mb * kz2 + a1,
-            h: c1 * wheel.spin,
+            m: i.mass,
+            m1: wheel.fraction * i.mass,
+            c1: i.polar,
+            a_roll: i.roll,
+            b_pitch: i.pitch,
+            c_yaw: i.yaw,
+            h: i.polar * wheel.spin,
         }
     }
 
-    /// Steady flight and stability derivatives at δ = D/W.
+    /// Steady flight and stability derivatives at δ = D/W, in the
+    /// problem's units.
     pub fn flight(&self, drag_to_weight: f64) -> FlightCondition {
-        let aero = &self.aero;
-        let drag = drag_to_weight * self.load.weight;
-        let q = drag / (aero.reference_area * aero.cd);
-        let u0 = (2.0 * q / aero.air_density).sqrt();
-        let qs = q * aero.reference_area;
-        let secant = drag_to_weight.hypot(1.0);
-        FlightCondition {
-            drag_to_weight,
-            drag,
-            dynamic_pressure: q,
-            u0,
-            sin_gamma: drag_to_weight / secant,
-            cos_gamma: 1.0 / secant,
-            x0: -drag,
-            xu: -2.0 * drag / u0,
-            zw: -qs * (aero.cl_alpha + aero.cd) / u0,
-            mw: qs * aero.reference_length * aero.cm_alpha / u0,
-            yv: qs * aero.cy_beta / u0,
-            nv: qs * aero.reference_length * aero.cn_beta / u0,
-        }
+        FlightCondition::new(&AeroConstants::new(self, &Scales::PHYSICAL), drag_to_weight)
     }
 }

@@ -8,22 +8,26 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::scalar::Ring;
 
-/// Most terms a [`SpinPoly`] holds: degree 8.
-pub const SPIN_POLY_TERMS: usize = 9;
-
-/// `c[0] + c[1] s + … + c[8] s⁸`, lowest power first.
+/// `c[0] + c[1] s + … + c[N−1] s^(N−1)`, lowest power first: at most `N`
+/// terms, so that each condition pays only for the degree it needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpinPoly {
+pub struct SpinPoly<const N: usize> {
     /// Coefficients, lowest power first; unused ones are 0.
-    pub coeffs: [f64; SPIN_POLY_TERMS],
+    pub coeffs: [f64; N],
 }
 
-impl SpinPoly {
+impl<const N: usize> SpinPoly<N> {
     /// `c0 + c1 s`.
+    ///
+    /// # Panics
+    /// If `N < 2` and `c1 ≠ 0`.
+    #[track_caller]
     pub fn affine(c0: f64, c1: f64) -> Self {
-        let mut coeffs = [0.0; SPIN_POLY_TERMS];
+        let mut coeffs = [0.0; N];
         coeffs[0] = c0;
-        coeffs[1] = c1;
+        if c1 != 0.0 {
+            coeffs[1] = c1;
+        }
         SpinPoly { coeffs }
     }
 
@@ -47,13 +51,13 @@ impl SpinPoly {
     }
 }
 
-impl Ring for SpinPoly {
+impl<const N: usize> Ring for SpinPoly<N> {
     fn from_f64(x: f64) -> Self {
         SpinPoly::affine(x, 0.0)
     }
 }
 
-impl Add for SpinPoly {
+impl<const N: usize> Add for SpinPoly<N> {
     type Output = Self;
     fn add(self, b: Self) -> Self {
         SpinPoly {
@@ -62,7 +66,7 @@ impl Add for SpinPoly {
     }
 }
 
-impl Sub for SpinPoly {
+impl<const N: usize> Sub for SpinPoly<N> {
     type Output = Self;
     fn sub(self, b: Self) -> Self {
         SpinPoly {
@@ -71,7 +75,7 @@ impl Sub for SpinPoly {
     }
 }
 
-impl Neg for SpinPoly {
+impl<const N: usize> Neg for SpinPoly<N> {
     type Output = Self;
     fn neg(self) -> Self {
         SpinPoly {
@@ -80,20 +84,21 @@ impl Neg for SpinPoly {
     }
 }
 
-impl Mul for SpinPoly {
+impl<const N: usize> Mul for SpinPoly<N> {
     type Output = Self;
     /// # Panics
-    /// If the product's degree exceeds 8: the conditions here never need more.
+    /// If the product has more than `N` terms: each condition states the
+    /// degree it needs, so this is a programming error.
     #[track_caller]
     fn mul(self, b: Self) -> Self {
         let (da, db) = (self.degree(), b.degree());
         assert!(
-            da + db < SPIN_POLY_TERMS,
+            da + db < N,
             "SpinPoly product of degree {} exceeds {}",
             da + db,
-            SPIN_POLY_TERMS - 1
+            N - 1
         );
-        let mut coeffs = [0.0; SPIN_POLY_TERMS];
+        let mut coeffs = [0.0; N];
         for i in 0..=da {
             for j in 0..=db {
                 coeffs[i + j] += self.coeffs[i] * b.coeffs[j];
@@ -109,7 +114,7 @@ mod tests {
 
     #[test]
     fn arithmetic_matches_evaluation() {
-        let p = SpinPoly::affine(1.0, 2.0);
+        let p = SpinPoly::<4>::affine(1.0, 2.0);
         let q = SpinPoly::affine(-3.0, 0.5);
         let r = p * q * p - q + SpinPoly::from_f64(4.0);
         for s in [-2.0, 0.0, 0.7, 3.0] {
