@@ -87,6 +87,8 @@ impl<const N: usize> Neg for Dual<N> {
     }
 }
 
+// The product and quotient rules use + and − inside Mul and Div.
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl<const N: usize> Mul for Dual<N> {
     type Output = Self;
     #[inline]
@@ -100,6 +102,7 @@ impl<const N: usize> Mul for Dual<N> {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl<const N: usize> Div for Dual<N> {
     type Output = Self;
     #[inline]

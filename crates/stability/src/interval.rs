@@ -464,7 +464,7 @@ mod tests {
         assert_eq!(s.hi, f64::INFINITY);
         assert_eq!(Interval::point(f64::NAN), Interval::ENTIRE);
         let tiny = Interval::point(1e-300) * Interval::point(1e-300);
-        assert!(tiny.lo < 0.0 || tiny.lo == 0.0);
+        assert!(tiny.lo <= 0.0);
         assert!(tiny.hi > 0.0);
     }
 }
