@@ -136,6 +136,26 @@ impl<T: Real> AeroConstants<T> {
     }
 }
 
+impl<T: Copy> AeroConstants<T> {
+    /// The same constants converted by `f` (for instance into intervals
+    /// with gradients).
+    pub fn map<U>(&self, f: impl Fn(T) -> U) -> AeroConstants<U> {
+        AeroConstants {
+            weight: f(self.weight),
+            area_drag: f(self.area_drag),
+            speed_squared_per_drag_to_weight: f(self.speed_squared_per_drag_to_weight),
+            half_density_area: f(self.half_density_area),
+            reference_length: f(self.reference_length),
+            cd: f(self.cd),
+            cl_alpha: f(self.cl_alpha),
+            cm_alpha: f(self.cm_alpha),
+            cy_beta: f(self.cy_beta),
+            cn_beta: f(self.cn_beta),
+            side_minus_drag: f(self.side_minus_drag),
+        }
+    }
+}
+
 impl<T: Real> FlightCondition<T> {
     /// Steady flight and the stability derivatives at δ = `drag_to_weight`.
     pub fn new(aero: &AeroConstants<T>, drag_to_weight: T) -> Self {

@@ -1,13 +1,15 @@
-//! Which cable lengths are stable at one drag-to-weight ratio, found
-//! numerically from the quartics: the margin is scanned over a logarithmic
-//! range of lengths to bracket every crossing, then each crossing is solved
-//! with Brent's method. No closed form is used here; DESIGN §2's closed
-//! forms are the tests' oracles.
+//! Which cable lengths meet a requirement at one drag-to-weight ratio,
+//! found numerically from the quartics: the margin is scanned over a
+//! logarithmic range of lengths to bracket every crossing, then each
+//! crossing is solved with Brent's method. No closed form is used here;
+//! the closed forms of docs/physics.md are the tests' oracles.
 
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentRoot;
-use model::{Mode, QuarticInCable, SlungLoad, Wheel};
-use stability::quartic_eta;
+use model::{Mode, SlungLoad, Wheel};
+
+use crate::margins::DesignMargins;
+use crate::requirement::{Kind, Requirement};
 
 /// Scan points per decade of cable length: a margin that crossed twice
 /// within one step (a factor of 10^(1/32) ≈ 7.5 % in length) would be missed.
@@ -48,21 +50,19 @@ impl StableCables {
     }
 }
 
-/// The margin of one mode as a function of cable length, at fixed δ and wheel.
-#[derive(Clone, Copy)]
-struct MarginInLength {
-    quartic: QuarticInCable,
-    threshold: f64,
+/// A requirement's excess as a function of cable length, at fixed δ and
+/// wheel: positive where it is met.
+struct MarginInLength<'a> {
+    excess: &'a dyn Fn(f64) -> f64,
 }
 
-impl MarginInLength {
-    /// `η(l) − threshold`; `−∞` where a coefficient is not positive.
+impl MarginInLength<'_> {
     fn excess(&self, l: f64) -> f64 {
-        quartic_eta(&self.quartic.at(l)) - self.threshold
+        (self.excess)(l)
     }
 }
 
-impl CostFunction for MarginInLength {
+impl CostFunction for MarginInLength<'_> {
     type Param = f64;
     type Output = f64;
     fn cost(&self, l: &f64) -> Result<f64, argmin::core::Error> {
@@ -70,23 +70,34 @@ impl CostFunction for MarginInLength {
     }
 }
 
-/// The cable lengths at which `mode` has Hurwitz margin `η > threshold`
-/// (`threshold = 0`: plain stability, the seed's Figs. 2–6) at drag-to-weight
-/// ratio `drag_to_weight`, with the given wheel.
+/// The cable lengths at which `mode` of `wheel` meets `requirement` at
+/// drag-to-weight ratio `drag_to_weight` (a Hurwitz requirement of 0 is
+/// plain stability, Figs. 2–6 of the source paper).
 pub fn stable_cable_lengths(
     system: &SlungLoad,
     wheel: &Wheel,
     mode: Mode,
     drag_to_weight: f64,
-    threshold: f64,
+    requirement: &Requirement,
 ) -> StableCables {
-    let margin = MarginInLength {
-        // Scaled by 1/l² where Eq. (3) grows like l², so that no length overflows.
-        quartic: QuarticInCable::new(mode, &system.mass(wheel), &system.flight(drag_to_weight)),
-        threshold,
+    let margins = DesignMargins::new(system, wheel);
+    let flight = margins.flight(drag_to_weight);
+    let kind = requirement.kind;
+    let excess = |l: f64| {
+        let value = margins.margin_of(kind, &margins.quartic(mode, &flight, l));
+        match kind {
+            // Shorter is better for a half time; ∞ (not decaying) fails.
+            Kind::HalfTime => requirement.value - value,
+            _ => value - requirement.value,
+        }
     };
     let load = &system.load;
-    let scale = load.length.max(load.width).max(load.height);
+    cables_where(&excess, load.length.max(load.width).max(load.height))
+}
+
+/// The lengths where `excess > 0`, scanned over `[1e-3, 1e6]` times `scale`.
+fn cables_where(excess: &dyn Fn(f64) -> f64, scale: f64) -> StableCables {
+    let margin = MarginInLength { excess };
     let (from, to) = (SCAN_FROM * scale, SCAN_TO * scale);
     let steps = (SCAN_PER_DECADE as f64 * (to / from).log10()).ceil() as usize;
     let ratio = (to / from).powf(1.0 / steps as f64);
@@ -139,9 +150,14 @@ fn crossing(margin: &MarginInLength, mut lo: f64, mut hi: f64) -> f64 {
         }
     }
     let solver = BrentRoot::new(lo, hi, ROOT_TOLERANCE);
-    let result = Executor::new(*margin, solver)
-        .configure(|state| state.max_iters(200))
-        .run();
+    let result = Executor::new(
+        MarginInLength {
+            excess: margin.excess,
+        },
+        solver,
+    )
+    .configure(|state| state.max_iters(200))
+    .run();
     match result {
         Ok(res) => res.state.best_param.unwrap_or(0.5 * (lo + hi)),
         Err(_) => 0.5 * (lo + hi),

@@ -1,102 +1,96 @@
-//! Checks one design against a problem's requirements everywhere in the
-//! envelope: the `check` command.
+//! Checks one design against a problem: each requirement of each mode
+//! proven (or refuted) over the continuous envelope, each margin's sampled
+//! worst case and where it occurs, and every limit of the file's `[wheel]`
+//! section: the `check` command.
 
-use model::{FlightCondition, Mode, Wheel};
-use stability::margin::MarginKind;
+use model::Wheel;
 
-use crate::envelope::{self, EnvelopePoint, GridSize};
-use crate::problem::{MarginRequirement, Problem};
+use crate::problem::Problem;
+use crate::solver::{Info, ModeReport, mode_reports};
 
-impl MarginRequirement {
-    /// Which margin the requirement is written in.
-    pub fn kind(&self) -> MarginKind {
-        match self {
-            MarginRequirement::Hurwitz(_) => MarginKind::Hurwitz,
-            MarginRequirement::DecayRate(_) => MarginKind::DecayRate,
-            MarginRequirement::Damping(_) => MarginKind::Damping,
-        }
-    }
-
-    /// The least acceptable value of that margin.
-    pub fn threshold(&self) -> f64 {
-        match *self {
-            MarginRequirement::Hurwitz(c)
-            | MarginRequirement::DecayRate(c)
-            | MarginRequirement::Damping(c) => c,
-        }
-    }
-}
-
-impl crate::problem::Requirements {
-    /// The requirement on `mode`.
-    pub fn of(&self, mode: Mode) -> MarginRequirement {
-        match mode {
-            Mode::Lateral => self.lateral,
-            Mode::Longitudinal => self.longitudinal,
-        }
-    }
-}
-
-/// One mode's verdict.
+/// A limit of the problem's `[wheel]` section that a design breaks.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ModeCheck {
-    /// Which mode.
-    pub mode: Mode,
-    /// The requirement it is held to.
-    pub required: MarginRequirement,
-    /// The worst margin over the continuous envelope and where it occurs.
-    pub worst: EnvelopePoint,
+pub struct LimitViolation {
+    /// The key, e.g. `"wheel.max_tip_speed"`.
+    pub key: &'static str,
+    /// The design's value.
+    pub value: f64,
+    /// The bound it breaks.
+    pub bound: f64,
+    /// Whether the bound is an upper one.
+    pub upper: bool,
 }
 
-impl ModeCheck {
-    /// Whether the worst case meets the requirement.
-    pub fn pass(&self) -> bool {
-        self.worst.value >= self.required.threshold()
-    }
-}
-
-/// Both modes' verdicts for one design.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Both modes' verdicts and the limits broken, for one design.
+#[derive(Debug, Clone, PartialEq)]
 pub struct CheckReport {
     /// Lateral mode.
-    pub lateral: ModeCheck,
+    pub lateral: ModeReport,
     /// Longitudinal mode.
-    pub longitudinal: ModeCheck,
-    /// Margin evaluations spent.
-    pub evaluations: u64,
+    pub longitudinal: ModeReport,
+    /// Limits of the file's `[wheel]` section the design breaks.
+    pub limits: Vec<LimitViolation>,
+    /// What the check cost.
+    pub info: Info,
 }
 
 impl CheckReport {
-    /// Whether both modes pass.
+    /// Whether every requirement is proven and every limit kept.
     pub fn pass(&self) -> bool {
-        self.lateral.pass() && self.longitudinal.pass()
+        self.lateral.met() && self.longitudinal.met() && self.limits.is_empty()
     }
 }
 
-/// Each mode's worst-case margin, in the kind its requirement is written
-/// in, over the continuous envelope (certified on the dense grid).
-pub fn check_design(problem: &Problem, wheel: &Wheel, grid: GridSize) -> CheckReport {
-    let mass = problem.system.mass(wheel);
-    let mut evaluations = 0;
-    let mut check = |mode: Mode| {
-        let required = problem.stability.of(mode);
-        let kind = required.kind();
-        let f = |flight: &FlightCondition, l: f64| {
-            kind.evaluate(&model::quartic(mode, &mass, flight, l))
-        };
-        let found = envelope::minimize_certified(&problem.system, &problem.envelope, grid, &f);
-        evaluations += found.evaluations;
-        ModeCheck {
-            mode,
-            required,
-            worst: found.point,
+/// The limits of `problem.wheel` that `wheel` breaks.
+pub fn limit_violations(problem: &Problem, wheel: &Wheel) -> Vec<LimitViolation> {
+    let bounds = &problem.wheel;
+    let mut out = Vec::new();
+    let mut range = |key, value: f64, lo: f64, hi: f64| {
+        if value < lo {
+            out.push(LimitViolation {
+                key,
+                value,
+                bound: lo,
+                upper: false,
+            });
+        } else if value > hi {
+            out.push(LimitViolation {
+                key,
+                value,
+                bound: hi,
+                upper: true,
+            });
         }
     };
-    let lateral = check(Mode::Lateral);
-    let longitudinal = check(Mode::Longitudinal);
+    range(
+        "wheel.weight_fraction",
+        wheel.fraction,
+        bounds.weight_fraction.lo,
+        bounds.weight_fraction.hi,
+    );
+    range(
+        "wheel.radius",
+        wheel.radius,
+        bounds.radius.lo,
+        bounds.radius.hi,
+    );
+    range(
+        "wheel.max_tip_speed",
+        wheel.tip_speed(),
+        f64::NEG_INFINITY,
+        bounds.max_tip_speed,
+    );
+    out
+}
+
+/// Checks one design: proofs of every requirement, sampled worst cases,
+/// and the limits.
+pub fn check_design(problem: &Problem, wheel: &Wheel) -> CheckReport {
+    let (lateral, longitudinal, info) = mode_reports(problem, wheel);
     CheckReport {
         lateral,
         longitudinal,
-        evaluations,
+        limits: limit_violations(problem, wheel),
+        info,
     }
 }

@@ -3,16 +3,18 @@
 //!
 //! A grid is evaluated (in parallel when it is large), every local minimum
 //! of the grid is refined — Brent along the edge it lies on, Nelder–Mead
-//! inside — and, for a certificate, the result is confirmed on a grid ten
-//! times denser along each axis, refining again from anything lower found
-//! there. Nothing assumes that the worst case sits at a corner.
+//! inside — and, where a dense check is wanted, the result is confirmed on
+//! a grid ten times denser along each axis, refining again from anything
+//! lower found there. Nothing assumes that the worst case sits at a
+//! corner. This is sampling: it finds where a margin is worst and an
+//! upper bound of its minimum; the proofs of [`crate::proof`] bound it
+//! from below.
 
 use std::cell::Cell;
 
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;
-use model::{FlightCondition, MassProperties, Mode, QuarticInCable, SlungLoad};
 use rayon::prelude::*;
 
 use crate::problem::Envelope;
@@ -84,66 +86,26 @@ pub struct Minimum {
 /// A function on the envelope, evaluated one line of constant δ at a time,
 /// so that whatever depends only on δ is worked out once per line.
 pub trait EnvelopeFn: Sync {
-    /// The function along δ = `flight.drag_to_weight`, of the cable length.
-    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64;
+    /// The function along δ = `drag_to_weight`, of the cable length.
+    fn along(&self, drag_to_weight: f64) -> impl Fn(f64) -> f64;
 }
 
-/// Any function of the flight condition and the cable length.
-impl<F: Fn(&FlightCondition, f64) -> f64 + Sync> EnvelopeFn for F {
-    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64 {
-        move |l| self(&flight, l)
-    }
-}
-
-/// A mode's Hurwitz margin `η` for fixed inertias (seed Eqs. 3–5), each
-/// line of constant δ set up once ([`QuarticInCable`]).
-#[derive(Debug, Clone, Copy)]
-pub struct QuarticEta {
-    /// Which quartic.
-    pub mode: Mode,
-    /// The inertias (and wheel angular momentum).
-    pub mass: MassProperties,
-}
-
-impl EnvelopeFn for QuarticEta {
-    /// Along a line of constant δ only `a2 = b2 + p2/l` and `a4 = p4/l` vary
-    /// ([`QuarticInCable`]), so `η = 1 − (a0a3² + a1²a4)/(a1a2a3)`, with
-    /// numerator and denominator multiplied by `l > 0`, is
-    /// `1 − (a0a3² l + a1² p4)/(a1a3 (b2 l + p2))`: two multiply–adds and a
-    /// division per cable length. Equal to [`stability::quartic_eta`] of the quartic.
-    fn along(&self, flight: FlightCondition) -> impl Fn(f64) -> f64 {
-        let QuarticInCable {
-            base: [a0, a1, b2, a3, b4],
-            per_inverse_length: [p0, p1, p2, p3, p4],
-        } = QuarticInCable::new(self.mode, &self.mass, &flight);
-        debug_assert!(p0 == 0.0 && p1 == 0.0 && p3 == 0.0 && b4 == 0.0);
-        // `x > 0` is false for NaN too; `&`, not `&&`, keeps the loop branch-free.
-        let constant_positive = (a0 > 0.0) & (a1 > 0.0) & (a3 > 0.0) & (p4 > 0.0);
-        let (numerator_slope, numerator_offset) = (a0 * a3 * a3, a1 * a1 * p4);
-        let scale = a1 * a3;
-        move |l| {
-            let a2_times_l = b2 * l + p2;
-            let eta = 1.0 - (numerator_slope * l + numerator_offset) / (scale * a2_times_l);
-            if constant_positive & (a2_times_l > 0.0) {
-                eta
-            } else {
-                f64::NEG_INFINITY
-            }
-        }
+/// Any function of δ and the cable length.
+impl<F: Fn(f64, f64) -> f64 + Sync> EnvelopeFn for F {
+    fn along(&self, drag_to_weight: f64) -> impl Fn(f64) -> f64 {
+        move |l| self(drag_to_weight, l)
     }
 }
 
 /// The searched function, counting its evaluations.
 struct Counted<'a, F> {
-    system: &'a SlungLoad,
     f: &'a F,
     evaluations: Cell<u64>,
 }
 
 impl<'a, F: EnvelopeFn> Counted<'a, F> {
-    fn new(system: &'a SlungLoad, f: &'a F) -> Self {
+    fn new(f: &'a F) -> Self {
         Counted {
-            system,
             f,
             evaluations: Cell::new(0),
         }
@@ -151,9 +113,8 @@ impl<'a, F: EnvelopeFn> Counted<'a, F> {
 
     fn at(&self, drag_to_weight: f64, cable_length: f64) -> EnvelopePoint {
         self.evaluations.set(self.evaluations.get() + 1);
-        let flight = self.system.flight(drag_to_weight);
         EnvelopePoint {
-            value: self.f.along(flight)(cable_length),
+            value: self.f.along(drag_to_weight)(cable_length),
             drag_to_weight,
             cable_length,
         }
@@ -241,13 +202,8 @@ fn lower(a: EnvelopePoint, b: EnvelopePoint) -> EnvelopePoint {
 
 /// The smallest value of `f` over the continuous envelope: grid, then the
 /// grid's local minima refined.
-pub fn minimize<F: EnvelopeFn>(
-    system: &SlungLoad,
-    envelope: &Envelope,
-    grid: GridSize,
-    f: &F,
-) -> Minimum {
-    let counted = Counted::new(system, f);
+pub fn minimize<F: EnvelopeFn>(envelope: &Envelope, grid: GridSize, f: &F) -> Minimum {
+    let counted = Counted::new(f);
     let best = search(&counted, envelope, grid, f64::INFINITY);
     Minimum {
         point: best,
@@ -256,15 +212,9 @@ pub fn minimize<F: EnvelopeFn>(
 }
 
 /// [`minimize`], then confirmed on a grid [`CONFIRM_FACTOR`] times denser
-/// along each axis; anything lower found there is refined in turn. This is
-/// what a certificate quotes.
-pub fn minimize_certified<F: EnvelopeFn>(
-    system: &SlungLoad,
-    envelope: &Envelope,
-    grid: GridSize,
-    f: &F,
-) -> Minimum {
-    let counted = Counted::new(system, f);
+/// along each axis; anything lower found there is refined in turn.
+pub fn minimize_dense<F: EnvelopeFn>(envelope: &Envelope, grid: GridSize, f: &F) -> Minimum {
+    let counted = Counted::new(f);
     let coarse = search(&counted, envelope, grid, f64::INFINITY);
     // Only dense-grid minima below the coarse answer can change it.
     let dense = search(
@@ -307,7 +257,7 @@ fn search<F: EnvelopeFn>(
     }
     let values = &mut buffer[..n * m];
     let fill_row = |(i, row): (usize, &mut [f64])| {
-        let along = counted.f.along(counted.system.flight(deltas[i]));
+        let along = counted.f.along(deltas[i]);
         for (v, &l) in row.iter_mut().zip(&cables) {
             let x = along(l);
             // A margin that cannot be computed is never safe.
@@ -472,12 +422,6 @@ fn nelder_mead<F: EnvelopeFn>(
 mod tests {
     use super::*;
     use crate::problem::Range;
-    use stability::quartic_eta;
-
-    fn system() -> SlungLoad {
-        SlungLoad::seed_container()
-    }
-
     fn envelope() -> Envelope {
         Envelope {
             drag_to_weight: Range { lo: 0.03, hi: 0.1 },
@@ -489,44 +433,15 @@ mod tests {
     }
 
     #[test]
-    fn the_quartic_margin_along_a_line_is_the_quartics_margin() {
-        let system = system();
-        for (fraction, radius, spin) in [(0.0, 0.0, 0.0), (0.05, 3.0, 60.0), (0.2, 3.5, 400.0)] {
-            let wheel = model::Wheel {
-                shape: model::WheelShape::Disk,
-                fraction,
-                radius,
-                spin,
-            };
-            let mass = system.mass(&wheel);
-            for mode in Mode::ALL {
-                let margin = QuarticEta { mode, mass };
-                for delta in [0.001, 0.03, 0.1, 0.7] {
-                    let flight = system.flight(delta);
-                    let along = margin.along(flight);
-                    for l in [0.5, 20.0, 60.0, 150.0, 1e4, 1e9] {
-                        let direct = quartic_eta(&model::quartic(mode, &mass, &flight, l));
-                        let fast = along(l);
-                        assert!(
-                            direct == fast || (direct - fast).abs() <= 1e-12,
-                            "{mode:?} δ {delta} l {l}: {direct} vs {fast}"
-                        );
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
     fn finds_an_interior_minimum_between_grid_points() {
         // A bowl centred off every grid line, well inside the envelope.
         let (d0, l0) = (0.061_234_5, 97.654_321);
-        let f = |flight: &FlightCondition, l: f64| {
-            let d = (flight.drag_to_weight - d0) / 0.07;
+        let f = |delta: f64, l: f64| {
+            let d = (delta - d0) / 0.07;
             let c = (l - l0) / 90.0;
             -1.0 + d * d + 2.0 * c * c + d * c
         };
-        let found = minimize(&system(), &envelope(), GridSize::default(), &f);
+        let found = minimize(&envelope(), GridSize::default(), &f);
         assert!((found.point.value + 1.0).abs() < 1e-12, "{:?}", found.point);
         assert!((found.point.drag_to_weight - d0).abs() < 1e-6 * 0.07);
         assert!((found.point.cable_length - l0).abs() < 1e-6 * 90.0);
@@ -536,11 +451,11 @@ mod tests {
     fn finds_a_minimum_along_an_edge() {
         // Decreasing towards the short-cable edge, lowest at an interior D/W.
         let d0 = 0.047_77;
-        let f = |flight: &FlightCondition, l: f64| {
-            let d = flight.drag_to_weight - d0;
+        let f = |delta: f64, l: f64| {
+            let d = delta - d0;
             1e4 * d * d + l / 150.0
         };
-        let found = minimize(&system(), &envelope(), GridSize::default(), &f);
+        let found = minimize(&envelope(), GridSize::default(), &f);
         assert_eq!(found.point.cable_length, 60.0);
         assert!((found.point.drag_to_weight - d0).abs() < 1e-8);
         assert!((found.point.value - 0.4).abs() < 1e-12);
@@ -552,18 +467,18 @@ mod tests {
         // its widths from the nearest), on a gentle slope whose coarse
         // minimum is the short-cable edge.
         let (d0, l0) = (0.05625, 100.5);
-        let f = |flight: &FlightCondition, l: f64| {
-            let r2 = ((flight.drag_to_weight - d0) / 0.0006).powi(2) + ((l - l0) / 2.5).powi(2);
+        let f = |delta: f64, l: f64| {
+            let r2 = ((delta - d0) / 0.0006).powi(2) + ((l - l0) / 2.5).powi(2);
             1.0 - (-r2).exp() + 0.01 * (l - 60.0) / 90.0
         };
         let grid = GridSize::default();
-        let coarse = minimize(&system(), &envelope(), grid, &f);
+        let coarse = minimize(&envelope(), grid, &f);
         assert!(
             coarse.point.value > 0.99,
             "the coarse grid should miss it: {:?}",
             coarse.point
         );
-        let certified = minimize_certified(&system(), &envelope(), grid, &f);
+        let certified = minimize_dense(&envelope(), grid, &f);
         assert!(certified.point.value < 0.005, "{:?}", certified.point);
         assert!((certified.point.drag_to_weight - d0).abs() < 1e-5);
         assert!(certified.evaluations >= grid.denser(CONFIRM_FACTOR).points() as u64);
@@ -571,14 +486,14 @@ mod tests {
 
     #[test]
     fn minus_infinity_is_a_worst_case_not_a_crash() {
-        let f = |flight: &FlightCondition, l: f64| {
-            if flight.drag_to_weight > 0.09 && l < 70.0 {
+        let f = |delta: f64, l: f64| {
+            if delta > 0.09 && l < 70.0 {
                 f64::NEG_INFINITY
             } else {
                 1.0
             }
         };
-        let found = minimize_certified(&system(), &envelope(), GridSize::default(), &f);
+        let found = minimize_dense(&envelope(), GridSize::default(), &f);
         assert_eq!(found.point.value, f64::NEG_INFINITY);
         assert!(found.point.drag_to_weight > 0.09 && found.point.cable_length < 70.0);
     }

@@ -12,10 +12,11 @@
 
 use std::path::Path;
 
-use model::{Aero, Load, SlungLoad, Units, WheelShape};
+use model::{Aero, Load, Mode, SlungLoad, Units, WheelShape};
 use toml::{Table, Value};
 
 use crate::error::ProblemError;
+use crate::requirement::{Kind, ModeRequirements, Requirement};
 
 /// A closed interval `[lo, hi]` with `lo <= hi`. `lo == hi` is allowed and
 /// fixes the quantity: a single flight condition or cable length, a single
@@ -51,27 +52,23 @@ pub struct WheelBounds {
     pub max_tip_speed: f64,
 }
 
-/// The margin each mode must keep everywhere in the envelope.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The margins each mode must keep everywhere in the envelope.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Requirements {
-    /// Lateral quartic, seed Eq. (4).
-    pub lateral: MarginRequirement,
-    /// Longitudinal quartic, seed Eq. (3).
-    pub longitudinal: MarginRequirement,
+    /// Lateral quartic, Eq. (4).
+    pub lateral: ModeRequirements,
+    /// Longitudinal quartic, Eq. (3).
+    pub longitudinal: ModeRequirements,
 }
 
-/// A required stability margin (DESIGN §2); the file writes it as an inline
-/// table with exactly one key, e.g. `{ hurwitz = 0.01 }`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum MarginRequirement {
-    /// `η = Δ3/(a1 a2 a3) >= value`, in `[0, 1)`: η is below 1 for every
-    /// stable quartic, and a negative floor would admit unstable designs.
-    Hurwitz(f64),
-    /// Every root has `Re λ <= −value`, value in 1/s, `>= 0`.
-    DecayRate(f64),
-    /// Every complex pair has damping ratio `ζ >= value`, in `[0, 1)`: a
-    /// complex pair always has `ζ < 1`.
-    Damping(f64),
+impl Requirements {
+    /// The requirements on `mode`.
+    pub fn of(&self, mode: Mode) -> &ModeRequirements {
+        match mode {
+            Mode::Lateral => &self.lateral,
+            Mode::Longitudinal => &self.longitudinal,
+        }
+    }
 }
 
 /// How the Pareto front is reported.
@@ -128,7 +125,7 @@ const AERO_KEYS: &[&str] = &[
 const ENVELOPE_KEYS: &[&str] = &["drag_to_weight", "cable_length"];
 const WHEEL_KEYS: &[&str] = &["shape", "radius", "weight_fraction", "max_tip_speed"];
 const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal"];
-const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "damping"];
+const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "half_time", "damping"];
 const FRONT_KEYS: &[&str] = &["points"];
 
 /// Each Pareto point is a full energy minimisation; more than this is a
@@ -141,11 +138,12 @@ impl Problem {
     /// Reads and validates a problem file's text.
     ///
     /// ```
-    /// use slungwheel_optimizer::problem::{MarginRequirement, Problem};
+    /// use slungwheel_optimizer::problem::Problem;
+    /// use slungwheel_optimizer::requirement::{Kind, ModeRequirements};
     /// let text = include_str!("../../../problems/container-8x8x20.toml");
     /// let problem = Problem::from_toml_str(text).unwrap();
     /// assert_eq!(problem.system.load.weight, 10_000.0);
-    /// assert_eq!(problem.stability.lateral, MarginRequirement::Hurwitz(0.01));
+    /// assert_eq!(problem.stability.lateral, ModeRequirements::one(Kind::Hurwitz, 0.01));
     ///
     /// let typo = text.replace("max_tip_speed", "max_tip_sped");
     /// let error = Problem::from_toml_str(&typo).unwrap_err();
@@ -298,42 +296,38 @@ fn read_stability(stability: &Section) -> Result<Requirements, ProblemError> {
     })
 }
 
-fn read_margin(field: Field) -> Result<MarginRequirement, ProblemError> {
+fn read_margin(field: Field) -> Result<ModeRequirements, ProblemError> {
     let Value::Table(table) = field.value else {
         return Err(field.wrong_type("a table such as { hurwitz = 0.01 }"));
     };
     let margin = Section::new(field.path.clone(), table, MARGIN_KINDS)?;
     let below_one = |x: f64| (0.0..1.0).contains(&x);
-    match (
-        margin.optional("hurwitz"),
-        margin.optional("decay_rate"),
-        margin.optional("damping"),
-    ) {
-        (Some(eta), None, None) => Ok(MarginRequirement::Hurwitz(eta.number_where(
-            "a number in [0, 1) (eta is below 1 for every stable quartic)",
-            below_one,
-        )?)),
-        (None, Some(sigma), None) => Ok(MarginRequirement::DecayRate(
-            sigma.number_where("a number >= 0 (1/s)", |x| x >= 0.0)?,
-        )),
-        (None, None, Some(zeta)) => Ok(MarginRequirement::Damping(zeta.number_where(
-            "a number in [0, 1) (a complex pair has a damping ratio below 1)",
-            below_one,
-        )?)),
-        _ => {
-            // Section::new has made sure every key present is a kind.
-            let given: Vec<&str> = table.keys().map(String::as_str).collect();
-            let found = if given.is_empty() {
-                "none".to_owned()
-            } else {
-                given.join(" and ")
-            };
-            Err(field.error(format!(
-                "expected exactly one of {}, found {found}",
-                MARGIN_KINDS.join(", ")
-            )))
-        }
+    let mut list = Vec::new();
+    for kind in Kind::ALL {
+        let Some(value) = margin.optional(kind.name()) else {
+            continue;
+        };
+        let value = match kind {
+            Kind::Hurwitz => value.number_where(
+                "a number in [0, 1) (eta is below 1 for every stable quartic)",
+                below_one,
+            )?,
+            Kind::DecayRate => value.number_where("a number >= 0 (1/s)", |x| x >= 0.0)?,
+            Kind::HalfTime => value.number_where("a number > 0 (s)", |x| x > 0.0)?,
+            Kind::Damping => value.number_where(
+                "a number in [0, 1) (a complex pair has a damping ratio below 1)",
+                below_one,
+            )?,
+        };
+        list.push(Requirement { kind, value });
     }
+    if list.is_empty() {
+        return Err(field.error(format!(
+            "expected at least one of {}, found none",
+            MARGIN_KINDS.join(", ")
+        )));
+    }
+    Ok(ModeRequirements { list })
 }
 
 fn read_front(front: &Section) -> Result<FrontSettings, ProblemError> {

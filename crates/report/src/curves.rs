@@ -5,6 +5,7 @@
 use model::{Mode, SlungLoad, Wheel};
 use optimizer::cable::{StableCables, stable_cable_lengths};
 use optimizer::problem::Problem;
+use optimizer::requirement::{Kind, Requirement};
 use plotters::prelude::*;
 
 use crate::ReportError;
@@ -31,7 +32,11 @@ impl CurveRow {
     /// Plain stability (Hurwitz margin above 0), as in the seed's figures,
     /// of `wheel` on `system` at δ = `drag_to_weight`.
     pub fn compute(system: &SlungLoad, wheel: &Wheel, drag_to_weight: f64) -> CurveRow {
-        let stable = |mode| stable_cable_lengths(system, wheel, mode, drag_to_weight, 0.0);
+        let stability = Requirement {
+            kind: Kind::Hurwitz,
+            value: 0.0,
+        };
+        let stable = |mode| stable_cable_lengths(system, wheel, mode, drag_to_weight, &stability);
         CurveRow {
             drag_to_weight,
             lateral: stable(Mode::Lateral),

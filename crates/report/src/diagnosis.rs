@@ -4,6 +4,7 @@
 use model::Mode;
 use optimizer::Diagnosis;
 use optimizer::problem::{Problem, Range};
+use optimizer::requirement::{Kind, Requirement};
 
 use crate::text::prose;
 
@@ -23,21 +24,23 @@ fn longitudinal_floor(problem: &Problem, diagnosis: &Diagnosis) -> String {
     let units = problem.system.units;
     let ft = units.length();
     let cables = range_in_words(&problem.envelope.cable_length, ft);
-    let plain_stability = diagnosis.required == 0.0;
+    let requirement = &diagnosis.requirement;
+    let plain_stability = requirement.value == 0.0 && requirement.kind != Kind::HalfTime;
+    let what = requirement.kind.describe();
+    let bound = bound_in_words(requirement);
     let goal = if plain_stability {
         "be stabilised".to_owned()
     } else {
-        format!("reach the margin {}", prose(diagnosis.required))
+        format!("reach a {what} {bound}")
     };
     let worst = &diagnosis.worst;
     let mut message = format!(
         "infeasible: the longitudinal mode cannot {goal} on cables of {cables}: \
          no spin changes it (spin does not enter Eq. 3) and even the best allowed wheel \
-         reaches a worst-case margin of {} at D/W {}, cable {} {ft} (required ≥ {}).",
-        prose(diagnosis.best_margin),
+         reaches a worst-case {what} of {} at D/W {}, cable {} {ft} (required {bound}).",
+        value_in_words(requirement.kind, diagnosis.best_value),
         prose(worst.drag_to_weight),
         prose(worst.cable_length),
-        prose(diagnosis.required),
     );
     let (floor_words, interval_words) = if plain_stability {
         (
@@ -45,10 +48,9 @@ fn longitudinal_floor(problem: &Problem, diagnosis: &Diagnosis) -> String {
             "Stable cables".to_owned(),
         )
     } else {
-        let margin = prose(diagnosis.required);
         (
-            format!("shortest cable with margin ≥ {margin}"),
-            format!("Cables with margin ≥ {margin}"),
+            format!("shortest cable with a {what} {bound}"),
+            format!("Cables with a {what} {bound}"),
         )
     };
     // The usual case, a floor on cable length, reads as "the shortest …";
@@ -119,12 +121,20 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
             units.speed()
         )
     };
+    let requirement = &diagnosis.requirement;
+    let what = requirement.kind.describe();
+    let alone = if requirement.met_by(diagnosis.best_value) {
+        " Each lateral requirement can be met alone, but not all of them together."
+    } else {
+        ""
+    };
     format!(
-        "infeasible: no allowed wheel reaches the lateral margin {}: the best worst-case \
-         margin is {} (wheel {} {}, radius {} {}, {spin}), at D/W {}, cable {} {}. \
+        "infeasible: no allowed wheel reaches a lateral {what} {}: the best worst-case \
+         lateral {what} any allowed wheel reaches is {} (wheel {} {}, radius {} {}, {spin}), \
+         at D/W {}, cable {} {}.{alone} \
          Allow a heavier wheel, a larger radius or a higher tip speed, or fly longer cables.",
-        prose(diagnosis.required),
-        prose(diagnosis.best_margin),
+        bound_in_words(requirement),
+        value_in_words(requirement.kind, diagnosis.best_value),
         prose(wheel.fraction * problem.system.load.weight),
         units.force(),
         prose(wheel.radius),
@@ -133,6 +143,27 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
         prose(diagnosis.worst.cable_length),
         units.length(),
     )
+}
+
+/// `≥ 0.01`, `≥ 0.002 1/s`, `≤ 300 s`.
+fn bound_in_words(requirement: &Requirement) -> String {
+    let sign = if requirement.kind.larger_is_better() {
+        "≥"
+    } else {
+        "≤"
+    };
+    format!(
+        "{sign} {}",
+        value_in_words(requirement.kind, requirement.value)
+    )
+}
+
+/// A value of a kind with its unit.
+fn value_in_words(kind: Kind, value: f64) -> String {
+    match kind.unit() {
+        "" => prose(value),
+        unit => format!("{} {unit}", prose(value)),
+    }
 }
 
 /// `10–40 ft`, or `60 ft` for a single length.

@@ -7,7 +7,11 @@ use model::{Mode, Wheel, WheelShape};
 use optimizer::cable::StableCables;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
-use optimizer::{Active, Certificate, Diagnosis, FrontPoint, Solution, Status};
+use optimizer::requirement::{Kind, Requirement};
+use optimizer::{
+    Active, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Proof,
+    RequirementCheck, Solution, Status, Verdict,
+};
 
 fn problem_file(name: &str) -> Problem {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -43,19 +47,57 @@ pub(crate) fn front_point(
         wheel_weight: fraction * problem.system.load.weight,
         angular_momentum: mass.h,
         spin_energy: mass.spin_energy(),
-        certificate: Certificate {
-            lateral: EnvelopePoint {
+        lateral: mode_report(
+            Mode::Lateral,
+            0.01,
+            Requirement {
+                kind: Kind::Hurwitz,
                 value: 0.01,
-                drag_to_weight: 0.03,
-                cable_length: 60.0,
             },
-            longitudinal: EnvelopePoint {
-                value: 0.2,
-                drag_to_weight: 0.1,
-                cable_length: 60.0,
+        ),
+        longitudinal: mode_report(
+            Mode::Longitudinal,
+            0.2,
+            Requirement {
+                kind: Kind::Hurwitz,
+                value: 0.0,
             },
-        },
+        ),
         active,
+    }
+}
+
+/// A mode's worst cases: `η` as given, `ζ` and `σ` made up, at the
+/// envelope's short-cable, low-D/W corner; the requirement proven at `η`.
+fn mode_report(mode: Mode, eta: f64, requirement: Requirement) -> ModeReport {
+    let at = |value| EnvelopePoint {
+        value,
+        drag_to_weight: 0.03,
+        cable_length: 60.0,
+    };
+    ModeReport {
+        mode,
+        eta: at(eta),
+        decay_rate: at(0.0025),
+        damping: at(0.003),
+        checks: vec![RequirementCheck {
+            requirement,
+            verdict: Verdict::Proven(Proof {
+                method: PROOF_METHOD,
+                bound: eta,
+                boxes: 21,
+            }),
+        }],
+    }
+}
+
+fn info(seconds: f64, margin_evaluations: u64) -> Info {
+    Info {
+        seconds,
+        margin_evaluations,
+        proof_boxes: 70,
+        proofs: 6,
+        critical_points: 4,
     }
 }
 
@@ -91,8 +133,8 @@ pub(crate) fn optimal(problem: &Problem) -> Solution {
                 ],
             ),
         ],
-        margin_evaluations: 123_456,
-        seconds: 4.25,
+        optimality: Optimality::Proven { gap: 1e-6 },
+        info: info(4.25, 123_456),
     }
 }
 
@@ -100,8 +142,8 @@ pub(crate) fn infeasible(diagnosis: Diagnosis) -> Solution {
     Solution {
         status: Status::Infeasible(diagnosis),
         points: Vec::new(),
-        margin_evaluations: 789,
-        seconds: 0.5,
+        optimality: Optimality::Searched,
+        info: info(0.5, 789),
     }
 }
 
@@ -113,8 +155,11 @@ pub(crate) fn longitudinal_diagnosis() -> Diagnosis {
             drag_to_weight: 0.03,
             cable_length: 10.0,
         },
-        best_margin: -0.5312,
-        required: 0.0,
+        best_value: -0.5312,
+        requirement: Requirement {
+            kind: Kind::Hurwitz,
+            value: 0.0,
+        },
         best_wheel: Wheel {
             shape: WheelShape::Disk,
             fraction: 0.2,
@@ -146,8 +191,11 @@ pub(crate) fn lateral_diagnosis() -> Diagnosis {
             drag_to_weight: 0.03,
             cable_length: 60.0,
         },
-        best_margin: 0.004,
-        required: 0.01,
+        best_value: 0.004,
+        requirement: Requirement {
+            kind: Kind::Hurwitz,
+            value: 0.01,
+        },
         best_wheel: Wheel {
             shape: WheelShape::Disk,
             fraction: 0.2,

@@ -1,18 +1,51 @@
-//! `front.json` and `front.csv`: the Pareto front with full precision, keys
-//! and columns as FORMATS.md names them.
+//! `front.json` and `front.csv`: the Pareto front with full precision.
+//! Every key and column is listed, with its unit, in docs/formats.md.
 
 use model::{Mode, Units};
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
-use optimizer::{Diagnosis, FrontPoint, Solution, Status};
+use optimizer::requirement::Kind;
+use optimizer::{Diagnosis, FrontPoint, ModeReport, Optimality, Solution, Status};
 use serde::Serialize;
 
 pub use crate::diagnosis::diagnosis_message;
 
-/// The columns of `front.csv`, in order.
-pub const FRONT_CSV_HEADER: &str = "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,\
-angular_momentum,spin_energy,lateral_margin,lateral_drag_to_weight,lateral_cable_length,\
-longitudinal_margin,longitudinal_drag_to_weight,longitudinal_cable_length";
+/// The columns of `front.csv`, in order: the design, then for each mode
+/// the worst `η`, `ζ`, `σ` and `t½` with where each occurs, then each
+/// mode's proven bound of every requirement kind (empty when not required).
+pub fn front_csv_header() -> String {
+    let mut columns: Vec<String> = [
+        "wheel_weight",
+        "wheel_fraction",
+        "radius",
+        "spin_rate",
+        "tip_speed",
+        "angular_momentum",
+        "spin_energy",
+        "lateral_margin",
+        "lateral_drag_to_weight",
+        "lateral_cable_length",
+        "longitudinal_margin",
+        "longitudinal_drag_to_weight",
+        "longitudinal_cable_length",
+    ]
+    .map(String::from)
+    .to_vec();
+    for mode in Mode::ALL {
+        for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
+            let name = format!("{}_{}", mode.name(), kind.name());
+            columns.push(name.clone());
+            columns.push(format!("{name}_drag_to_weight"));
+            columns.push(format!("{name}_cable_length"));
+        }
+    }
+    for mode in Mode::ALL {
+        for kind in Kind::ALL {
+            columns.push(format!("{}_{}_proven", mode.name(), kind.name()));
+        }
+    }
+    columns.join(",")
+}
 
 #[derive(Serialize)]
 struct FrontFile<'a> {
@@ -35,25 +68,88 @@ struct PointRecord {
     tip_speed: f64,
     angular_momentum: f64,
     spin_energy: f64,
-    lateral: WorstCaseRecord,
-    longitudinal: WorstCaseRecord,
+    lateral: ModeRecord,
+    longitudinal: ModeRecord,
     active: Vec<&'static str>,
 }
 
-/// A mode's worst-case margin over the envelope and where it occurs.
+/// A mode's worst cases over the envelope and the proofs of its
+/// requirements. `margin` and its location are the Hurwitz margin `η`.
 #[derive(Serialize)]
-struct WorstCaseRecord {
+pub(crate) struct ModeRecord {
     margin: f64,
     drag_to_weight: f64,
     cable_length: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proof: Option<ProofRecord>,
+    damping: KindRecord,
+    decay_rate: KindRecord,
+    half_time: KindRecord,
+    /// The requirements on the mode, by kind.
+    required: std::collections::BTreeMap<&'static str, f64>,
 }
 
-impl From<EnvelopePoint> for WorstCaseRecord {
-    fn from(point: EnvelopePoint) -> Self {
-        WorstCaseRecord {
-            margin: point.value,
-            drag_to_weight: point.drag_to_weight,
-            cable_length: point.cable_length,
+/// One margin's worst case, and its proof when it was required.
+#[derive(Serialize)]
+struct KindRecord {
+    value: f64,
+    drag_to_weight: f64,
+    cable_length: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proof: Option<ProofRecord>,
+}
+
+/// How a requirement was proven over the continuous envelope. `t½` is
+/// bounded from above, every other margin from below.
+#[derive(Serialize)]
+struct ProofRecord {
+    method: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lower_bound: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    upper_bound: Option<f64>,
+    boxes: u64,
+}
+
+fn proof_record(report: &ModeReport, kind: Kind) -> Option<ProofRecord> {
+    let proof = report.check_of(kind)?.proof()?;
+    let (lower_bound, upper_bound) = if kind.larger_is_better() {
+        (Some(proof.bound), None)
+    } else {
+        (None, Some(proof.bound))
+    };
+    Some(ProofRecord {
+        method: proof.method,
+        lower_bound,
+        upper_bound,
+        boxes: proof.boxes,
+    })
+}
+
+impl ModeRecord {
+    pub(crate) fn new(report: &ModeReport) -> Self {
+        let kind_record = |kind: Kind| {
+            let worst = report.worst(kind);
+            KindRecord {
+                value: worst.value,
+                drag_to_weight: worst.drag_to_weight,
+                cable_length: worst.cable_length,
+                proof: proof_record(report, kind),
+            }
+        };
+        ModeRecord {
+            margin: report.eta.value,
+            drag_to_weight: report.eta.drag_to_weight,
+            cable_length: report.eta.cable_length,
+            proof: proof_record(report, Kind::Hurwitz),
+            damping: kind_record(Kind::Damping),
+            decay_rate: kind_record(Kind::DecayRate),
+            half_time: kind_record(Kind::HalfTime),
+            required: report
+                .checks
+                .iter()
+                .map(|c| (c.requirement.kind.name(), c.requirement.value))
+                .collect(),
         }
     }
 }
@@ -62,31 +158,75 @@ impl From<EnvelopePoint> for WorstCaseRecord {
 struct SolverRecord {
     seconds: f64,
     margin_evaluations: u64,
+    proofs: u64,
+    proof_boxes: u64,
+    critical_points: u64,
+    /// `"proven"` (branch and bound) or `"searched"` (scans, not proven).
+    global_optimality: &'static str,
+    /// The relative gap to which the front is proven globally optimal.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    optimality_gap: Option<f64>,
+}
+
+impl SolverRecord {
+    fn new(solution: &Solution) -> Self {
+        let info = &solution.info;
+        let (global_optimality, optimality_gap) = match solution.optimality {
+            Optimality::Proven { gap } => ("proven", Some(gap)),
+            Optimality::Searched => ("searched", None),
+        };
+        SolverRecord {
+            seconds: info.seconds,
+            margin_evaluations: info.margin_evaluations,
+            proofs: info.proofs,
+            proof_boxes: info.proof_boxes,
+            critical_points: info.critical_points,
+            global_optimality,
+            optimality_gap,
+        }
+    }
 }
 
 #[derive(Serialize)]
 struct DiagnosisRecord {
     mode: &'static str,
+    /// The requirement kind that fails.
+    kind: &'static str,
     drag_to_weight: f64,
     cable_length: f64,
     margin: f64,
     best_margin: f64,
     required: f64,
     message: String,
-    best_wheel: BestWheelRecord,
+    best_wheel: WheelRecord,
     /// Only for the longitudinal floor, where spin cannot help and the
     /// shortest stable cable is what the user can act on.
     #[serde(skip_serializing_if = "Option::is_none")]
     shortest_cable: Option<Vec<ShortestCableRecord>>,
 }
 
+/// A wheel with its weight and tip speed.
 #[derive(Serialize)]
-struct BestWheelRecord {
+pub(crate) struct WheelRecord {
+    shape: &'static str,
     wheel_fraction: f64,
     wheel_weight: f64,
     radius: f64,
     spin_rate: f64,
     tip_speed: f64,
+}
+
+impl WheelRecord {
+    pub(crate) fn new(problem: &Problem, wheel: &model::Wheel) -> Self {
+        WheelRecord {
+            shape: wheel.shape.name(),
+            wheel_fraction: wheel.fraction,
+            wheel_weight: wheel.fraction * problem.system.load.weight,
+            radius: wheel.radius,
+            spin_rate: wheel.spin,
+            tip_speed: wheel.tip_speed(),
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -101,7 +241,7 @@ struct ShortestCableRecord {
 /// The unit of every dimensional quantity in the file, so that it explains
 /// itself; margins, fractions and `D/W` are pure numbers.
 #[derive(Serialize)]
-struct UnitsOf {
+pub(crate) struct UnitsOf {
     wheel_weight: &'static str,
     radius: &'static str,
     spin_rate: &'static str,
@@ -113,7 +253,7 @@ struct UnitsOf {
 }
 
 impl UnitsOf {
-    fn new(units: Units) -> Self {
+    pub(crate) fn new(units: Units) -> Self {
         UnitsOf {
             wheel_weight: units.force(),
             radius: units.length(),
@@ -137,8 +277,8 @@ impl PointRecord {
             tip_speed: point.wheel.tip_speed(),
             angular_momentum: point.angular_momentum,
             spin_energy: point.spin_energy,
-            lateral: point.certificate.lateral.into(),
-            longitudinal: point.certificate.longitudinal.into(),
+            lateral: ModeRecord::new(&point.lateral),
+            longitudinal: ModeRecord::new(&point.longitudinal),
             active: point.active.iter().map(|active| active.name()).collect(),
         }
     }
@@ -167,19 +307,14 @@ impl DiagnosisRecord {
         });
         DiagnosisRecord {
             mode: diagnosis.mode.name(),
+            kind: diagnosis.requirement.kind.name(),
             drag_to_weight: diagnosis.worst.drag_to_weight,
             cable_length: diagnosis.worst.cable_length,
             margin: diagnosis.worst.value,
-            best_margin: diagnosis.best_margin,
-            required: diagnosis.required,
+            best_margin: diagnosis.best_value,
+            required: diagnosis.requirement.value,
             message: diagnosis_message(problem, diagnosis),
-            best_wheel: BestWheelRecord {
-                wheel_fraction: wheel.fraction,
-                wheel_weight: wheel.fraction * problem.system.load.weight,
-                radius: wheel.radius,
-                spin_rate: wheel.spin,
-                tip_speed: wheel.tip_speed(),
-            },
+            best_wheel: WheelRecord::new(problem, wheel),
             shortest_cable,
         }
     }
@@ -200,10 +335,7 @@ pub fn front_json(problem: &Problem, solution: &Solution) -> Vec<u8> {
         status,
         points: solution.points.iter().map(PointRecord::new).collect(),
         diagnosis,
-        solver: SolverRecord {
-            seconds: solution.seconds,
-            margin_evaluations: solution.margin_evaluations,
-        },
+        solver: SolverRecord::new(solution),
         units_of: UnitsOf::new(problem.system.units),
     };
     let mut json = serde_json::to_vec_pretty(&file)
@@ -212,57 +344,68 @@ pub fn front_json(problem: &Problem, solution: &Solution) -> Vec<u8> {
     json
 }
 
-/// One row of `front.csv`; the field names are the header.
-#[derive(Serialize)]
-struct CsvRow {
-    wheel_weight: f64,
-    wheel_fraction: f64,
-    radius: f64,
-    spin_rate: f64,
-    tip_speed: f64,
-    angular_momentum: f64,
-    spin_energy: f64,
-    lateral_margin: f64,
-    lateral_drag_to_weight: f64,
-    lateral_cable_length: f64,
-    longitudinal_margin: f64,
-    longitudinal_drag_to_weight: f64,
-    longitudinal_cable_length: f64,
-}
-
-impl CsvRow {
-    fn new(point: &FrontPoint) -> Self {
-        let (lateral, longitudinal) = (point.certificate.lateral, point.certificate.longitudinal);
-        CsvRow {
-            wheel_weight: point.wheel_weight,
-            wheel_fraction: point.wheel.fraction,
-            radius: point.wheel.radius,
-            spin_rate: point.wheel.spin,
-            tip_speed: point.wheel.tip_speed(),
-            angular_momentum: point.angular_momentum,
-            spin_energy: point.spin_energy,
-            lateral_margin: lateral.value,
-            lateral_drag_to_weight: lateral.drag_to_weight,
-            lateral_cable_length: lateral.cable_length,
-            longitudinal_margin: longitudinal.value,
-            longitudinal_drag_to_weight: longitudinal.drag_to_weight,
-            longitudinal_cable_length: longitudinal.cable_length,
+/// One row of `front.csv`, in the order of [`front_csv_header`]; a kind
+/// not required of a mode has an empty proven bound.
+fn csv_row(point: &FrontPoint) -> Vec<String> {
+    let number = |x: f64| x.to_string();
+    let mut row: Vec<String> = [
+        point.wheel_weight,
+        point.wheel.fraction,
+        point.wheel.radius,
+        point.wheel.spin,
+        point.wheel.tip_speed(),
+        point.angular_momentum,
+        point.spin_energy,
+    ]
+    .map(number)
+    .to_vec();
+    let located = |p: EnvelopePoint| [p.value, p.drag_to_weight, p.cable_length].map(number);
+    for report in [&point.lateral, &point.longitudinal] {
+        row.extend(located(report.eta));
+    }
+    for report in [&point.lateral, &point.longitudinal] {
+        for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
+            row.extend(located(report.worst(kind)));
         }
     }
+    for report in [&point.lateral, &point.longitudinal] {
+        for kind in Kind::ALL {
+            row.push(
+                report
+                    .check_of(kind)
+                    .and_then(|c| c.proof())
+                    .map_or_else(String::new, |p| number(p.bound)),
+            );
+        }
+    }
+    row
 }
 
 /// `front.csv`: the header, then one row per front point, lightest first;
-/// just the header when the problem is infeasible.
+/// just the header when the problem is infeasible. A number that is not
+/// finite (a mode that does not decay has `t½ = inf`) is written as an
+/// empty cell.
 pub fn front_csv(solution: &Solution) -> Vec<u8> {
-    // The header is written by hand so that an empty front still has one.
-    let header = format!("{FRONT_CSV_HEADER}\n").into_bytes();
     let mut writer = csv::WriterBuilder::new()
         .has_headers(false)
-        .from_writer(header);
+        .from_writer(Vec::new());
+    writer
+        .write_record(front_csv_header().split(','))
+        .expect("writing into memory cannot fail");
     for point in &solution.points {
+        let row: Vec<String> = csv_row(point)
+            .into_iter()
+            .map(|cell| {
+                if cell.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
+                    String::new()
+                } else {
+                    cell
+                }
+            })
+            .collect();
         writer
-            .serialize(CsvRow::new(point))
-            .expect("numbers always serialise to CSV in memory");
+            .write_record(&row)
+            .expect("writing into memory cannot fail");
     }
     writer
         .into_inner()

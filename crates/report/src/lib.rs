@@ -42,6 +42,7 @@
 use std::path::PathBuf;
 
 pub mod atomic;
+pub mod check;
 pub mod curves;
 mod diagnosis;
 pub mod front;
@@ -53,6 +54,7 @@ mod text;
 mod fixtures;
 
 pub use atomic::{write_all_or_nothing, write_atomically};
+pub use check::{check_json, check_text};
 pub use curves::{CurveRow, curves_csv, curves_svg};
 pub use front::{diagnosis_message, front_csv, front_json};
 pub use plot::front_svg;

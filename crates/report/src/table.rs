@@ -2,7 +2,7 @@
 //! the header, and a one-line summary of the solve.
 
 use optimizer::problem::Problem;
-use optimizer::{FrontPoint, Solution, Status};
+use optimizer::{FrontPoint, Optimality, Solution, Status};
 
 use crate::diagnosis::diagnosis_message;
 use crate::text::{significant, wrap};
@@ -42,13 +42,16 @@ fn columns(problem: &Problem) -> Vec<Column> {
         column("ω1 [rad/s]".to_owned(), |p| p.wheel.spin),
         column(format!("tip [{}]", units.speed()), |p| p.wheel.tip_speed()),
         column(format!("E [{}]", units.energy()), |p| p.spin_energy),
-        column("lateral margin".to_owned(), |p| p.certificate.lateral.value),
-        column("at D/W".to_owned(), |p| {
-            p.certificate.lateral.drag_to_weight
-        }),
+        column("lateral η".to_owned(), |p| p.lateral.eta.value),
+        column("at D/W".to_owned(), |p| p.lateral.eta.drag_to_weight),
         column(format!("l [{}]", units.length()), |p| {
-            p.certificate.lateral.cable_length
+            p.lateral.eta.cable_length
         }),
+        column("lateral ζ".to_owned(), |p| p.lateral.damping.value),
+        column("lateral t½ [s]".to_owned(), |p| {
+            p.lateral.half_time().value
+        }),
+        column("longitudinal η".to_owned(), |p| p.longitudinal.eta.value),
     ]
 }
 
@@ -139,17 +142,23 @@ fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
     table
 }
 
-/// `3 Pareto points · solver 4.25 s · 123456 margin evaluations`.
+/// `3 Pareto points · solver 4.25 s · 123456 margin evaluations · 90
+/// proofs`, and how far the front is shown globally optimal.
 fn summary(solution: &Solution) -> String {
     let outcome = match solution.status {
         Status::Optimal if solution.points.len() == 1 => "1 Pareto point".to_owned(),
         Status::Optimal => format!("{} Pareto points", solution.points.len()),
         Status::Infeasible(_) => "infeasible".to_owned(),
     };
+    let global = match solution.optimality {
+        Optimality::Proven { gap } => format!(" · globally optimal to {gap:.0e} (proven)"),
+        Optimality::Searched => String::new(),
+    };
     format!(
-        "{outcome} · solver {} s · {} margin evaluations",
-        significant(solution.seconds, 3),
-        solution.margin_evaluations
+        "{outcome} · solver {} s · {} margin evaluations · {} proofs over the continuous envelope{global}",
+        significant(solution.info.seconds, 3),
+        solution.info.margin_evaluations,
+        solution.info.proofs,
     )
 }
 

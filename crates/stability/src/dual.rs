@@ -54,6 +54,13 @@ impl<const N: usize> Dual<N> {
     }
 }
 
+impl<const N: usize> From<Interval> for Dual<N> {
+    /// A constant.
+    fn from(x: Interval) -> Self {
+        Dual::constant(x)
+    }
+}
+
 impl<const N: usize> Add for Dual<N> {
     type Output = Self;
     #[inline]

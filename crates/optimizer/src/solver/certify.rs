@@ -1,0 +1,206 @@
+//! A verified design turned into a front point: each mode's sampled worst
+//! cases of every margin, with where they occur, and a proof of every
+//! requirement with the tightest bound the proof can reach.
+
+use model::family::Inertias;
+use model::{Mode, Wheel};
+
+use crate::envelope::{self, EnvelopePoint};
+use crate::margins::DesignMargins;
+use crate::proof::{EnclosedDesign, Outcome};
+use crate::requirement::{Kind, Requirement};
+
+use super::sizing::{Candidate, Sizing};
+use super::solution::{
+    Active, FrontPoint, ModeReport, PROOF_METHOD, Proof, RequirementCheck, Verdict,
+};
+
+/// How close to its bound a worst case must be to count as active.
+const ACTIVE_TOLERANCE: f64 = 1e-7;
+
+/// Relative steps below a sampled worst case at which a proof is tried,
+/// tightest first, before falling back to the requirement itself.
+const BOUND_STEPS: [f64; 2] = [1e-10, 1e-6];
+
+impl Sizing<'_> {
+    /// The sampled worst case of a margin over the envelope.
+    fn worst_of(&self, f: &impl envelope::EnvelopeFn, grid: envelope::GridSize) -> EnvelopePoint {
+        let found = envelope::minimize(&self.problem.envelope, grid, f);
+        self.count(found.evaluations);
+        found.point
+    }
+
+    /// Each margin's sampled worst case for one mode of a design: `η`, `σ`
+    /// and `ζ`.
+    pub fn mode_worst_cases(&self, mode: Mode, margins: &DesignMargins) -> [EnvelopePoint; 3] {
+        // Roots cost more than η: a coarser grid, still refined locally.
+        let coarse = envelope::GridSize {
+            drag_to_weight: 9,
+            cable_length: 5,
+        };
+        [
+            self.worst_of(&margins.along(mode, Kind::Hurwitz), self.settings.grid),
+            self.worst_of(&margins.along(mode, Kind::DecayRate), coarse),
+            self.worst_of(&margins.along(mode, Kind::Damping), coarse),
+        ]
+    }
+
+    /// The verdict on a requirement, with the tightest proven bound: proofs
+    /// are tried just beyond the sampled worst case first, then at the
+    /// requirement itself.
+    pub fn check_requirement(
+        &self,
+        mode: Mode,
+        design: &EnclosedDesign,
+        margins: &DesignMargins,
+        requirement: &Requirement,
+        worst: EnvelopePoint,
+    ) -> RequirementCheck {
+        let verdict = |verdict| RequirementCheck {
+            requirement: *requirement,
+            verdict,
+        };
+        let sampled = EnvelopePoint {
+            value: requirement.express(worst.value),
+            ..worst
+        };
+        if !requirement.met_by(sampled.value) {
+            return verdict(Verdict::Fails(sampled));
+        }
+        let mut tries: Vec<f64> = Vec::new();
+        if sampled.value.is_finite() {
+            for step in BOUND_STEPS {
+                let bound = if requirement.kind.larger_is_better() {
+                    sampled.value - step * sampled.value.abs()
+                } else {
+                    sampled.value + step * sampled.value.abs()
+                };
+                if requirement.met_by(bound) {
+                    tries.push(bound);
+                }
+            }
+        }
+        tries.push(requirement.value);
+        let mut boxes = 0;
+        let mut last = None;
+        for bound in tries {
+            // A bound on t½ is proven as one on σ = ln 2/t½, rounded up.
+            let region = Requirement {
+                kind: requirement.kind,
+                value: bound,
+            }
+            .region(&self.scales);
+            let report = self.prover.prove(mode, design, &region);
+            self.record_proof(report.boxes);
+            boxes += report.boxes;
+            if report.proven() {
+                return verdict(Verdict::Proven(Proof {
+                    method: PROOF_METHOD,
+                    bound,
+                    boxes,
+                }));
+            }
+            last = Some(report.outcome);
+        }
+        let at = |drag_to_weight, cable_length| EnvelopePoint {
+            value: requirement.express(margins.margin(
+                mode,
+                requirement.kind,
+                drag_to_weight,
+                cable_length,
+            )),
+            drag_to_weight,
+            cable_length,
+        };
+        match last {
+            Some(Outcome::Refuted {
+                drag_to_weight,
+                cable_length,
+            }) => verdict(Verdict::Fails(at(drag_to_weight, cable_length))),
+            Some(Outcome::Undecided {
+                drag_to_weight,
+                cable_length,
+            }) => verdict(Verdict::Unproven(at(drag_to_weight, cable_length))),
+            _ => verdict(Verdict::Unproven(sampled)),
+        }
+    }
+
+    /// One mode's report for a wheel: worst cases and verdicts.
+    pub fn mode_report(
+        &self,
+        mode: Mode,
+        wheel: &Wheel,
+        inertias: &Inertias<f64>,
+        s: f64,
+    ) -> ModeReport {
+        let margins = DesignMargins::from_parts(&self.problem.system, *inertias, s);
+        let [eta, decay_rate, damping] = self.mode_worst_cases(mode, &margins);
+        let design = self.prover.enclose(wheel);
+        let mut report = ModeReport {
+            mode,
+            eta,
+            decay_rate,
+            damping,
+            checks: Vec::new(),
+        };
+        for requirement in &self.problem.stability.of(mode).list {
+            // The worst case of t½ is that of σ.
+            let worst = match requirement.kind {
+                Kind::HalfTime => report.decay_rate,
+                kind => report.worst(kind),
+            };
+            let check = self.check_requirement(mode, &design, &margins, requirement, worst);
+            report.checks.push(check);
+        }
+        report
+    }
+
+    /// A front point from a design verified over the whole envelope.
+    pub fn front_point(&self, c: &Candidate) -> Option<FrontPoint> {
+        let wheel = self.wheel(c);
+        let lateral = self.mode_report(Mode::Lateral, &wheel, &c.inertias, c.s);
+        let longitudinal = self.mode_report(Mode::Longitudinal, &wheel, &c.inertias, c.s);
+        if !(lateral.met() && longitudinal.met()) {
+            return None;
+        }
+        let mass = self.problem.system.mass(&wheel);
+        let bounds = &self.problem.wheel;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(b.abs()).max(1e-300);
+        let mut active = Vec::new();
+        if c.s_min > 0.0 {
+            active.push(Active::LateralMargin);
+        }
+        let binding = |report: &ModeReport| {
+            report.checks.iter().any(|c| {
+                let worst = report.worst(c.requirement.kind).value;
+                let scale = c.requirement.value.abs().max(1.0);
+                (worst - c.requirement.value).abs() <= ACTIVE_TOLERANCE * scale
+            })
+        };
+        if binding(&longitudinal) {
+            active.push(Active::LongitudinalMargin);
+        }
+        if close(wheel.radius, bounds.radius.hi) {
+            active.push(Active::MaxRadius);
+        } else if close(wheel.radius, bounds.radius.lo) {
+            active.push(Active::MinRadius);
+        }
+        if wheel.spin > 0.0 && close(wheel.tip_speed(), bounds.max_tip_speed) {
+            active.push(Active::MaxTipSpeed);
+        }
+        if close(wheel.fraction, bounds.weight_fraction.lo) {
+            active.push(Active::MinFraction);
+        } else if close(wheel.fraction, bounds.weight_fraction.hi) {
+            active.push(Active::MaxFraction);
+        }
+        Some(FrontPoint {
+            wheel,
+            wheel_weight: wheel.fraction * self.problem.system.load.weight,
+            angular_momentum: mass.h,
+            spin_energy: mass.spin_energy(),
+            lateral,
+            longitudinal,
+            active,
+        })
+    }
+}

@@ -1,0 +1,209 @@
+//! Why nothing is feasible: the requirement that no allowed wheel can meet,
+//! and the best any reaches, in that requirement's own terms.
+
+use model::{Mode, Wheel};
+
+use crate::cable::stable_cable_lengths;
+use crate::envelope::{self, EnvelopePoint, GridSize};
+use crate::margins::DesignMargins;
+use crate::requirement::{Kind, Requirement};
+
+use super::sizing::Sizing;
+use super::solution::Diagnosis;
+
+/// Spins scanned per radius before the best is refined.
+const SPIN_SCAN: usize = 24;
+
+impl Sizing<'_> {
+    /// The worst case over the envelope of the margin a requirement is
+    /// written in (for a half time, of the decay rate it is proven as).
+    fn worst_for(&self, requirement: &Requirement, mode: Mode, wheel: &Wheel) -> EnvelopePoint {
+        let margins = DesignMargins::new(&self.problem.system, wheel);
+        let (kind, grid) = match requirement.kind {
+            Kind::Hurwitz => (Kind::Hurwitz, self.settings.grid),
+            Kind::DecayRate | Kind::HalfTime => (Kind::DecayRate, coarse()),
+            Kind::Damping => (Kind::Damping, coarse()),
+        };
+        let found = envelope::minimize(&self.problem.envelope, grid, &margins.along(mode, kind));
+        self.count(found.evaluations);
+        found.point
+    }
+
+    fn wheel_at(&self, fraction: f64, radius: f64, spin: f64) -> Wheel {
+        Wheel {
+            shape: self.problem.wheel.shape,
+            fraction,
+            radius,
+            spin,
+        }
+    }
+
+    /// The best worst case of `requirement` on the longitudinal mode over
+    /// the allowed wheels: it depends on the wheel only through `B'`.
+    fn best_longitudinal(&self, requirement: &Requirement) -> (EnvelopePoint, Wheel) {
+        let w = self.problem.wheel.weight_fraction;
+        [w.lo, w.hi]
+            .iter()
+            .flat_map(|&f| {
+                self.radii(self.settings.radius_scan)
+                    .into_iter()
+                    .map(move |r| (f, r))
+            })
+            .map(|(f, r)| {
+                let wheel = self.wheel_at(f, r, 0.0);
+                (
+                    self.worst_for(requirement, Mode::Longitudinal, &wheel),
+                    wheel,
+                )
+            })
+            .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
+            .expect("at least one candidate wheel")
+    }
+
+    /// The best lateral worst case of `requirement` over spins up to the
+    /// tip-speed limit at `(w, r)`: a scan, then golden-section search on
+    /// the best bracket (the worst case need not be unimodal in spin, so
+    /// the scan comes first).
+    fn best_lateral_at(
+        &self,
+        requirement: &Requirement,
+        fraction: f64,
+        radius: f64,
+    ) -> (EnvelopePoint, Wheel) {
+        let max_spin = self.problem.wheel.max_tip_speed / radius;
+        let worst_at = |spin: f64| {
+            let wheel = self.wheel_at(fraction, radius, spin);
+            (self.worst_for(requirement, Mode::Lateral, &wheel), wheel)
+        };
+        let spins: Vec<f64> = (0..=SPIN_SCAN)
+            .map(|k| max_spin * k as f64 / SPIN_SCAN as f64)
+            .collect();
+        let scan: Vec<_> = spins.iter().map(|&spin| worst_at(spin)).collect();
+        let k = (0..scan.len())
+            .max_by(|&a, &b| scan[a].0.value.total_cmp(&scan[b].0.value))
+            .expect("spins scanned");
+        let mut best = scan[k];
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut a, mut b) = (spins[k.saturating_sub(1)], spins[(k + 1).min(SPIN_SCAN)]);
+        while b - a > 1e-9 * max_spin {
+            let (x1, x2) = (b - ratio * (b - a), a + ratio * (b - a));
+            let (f1, f2) = (worst_at(x1), worst_at(x2));
+            for f in [f1, f2] {
+                if f.0.value > best.0.value {
+                    best = f;
+                }
+            }
+            if f1.0.value < f2.0.value {
+                a = x1;
+            } else {
+                b = x2;
+            }
+        }
+        best
+    }
+
+    /// The best lateral worst case of `requirement` over the allowed
+    /// wheels: the heaviest (more mass, more angular momentum per unit of
+    /// tip speed), each scanned radius, each spin.
+    fn best_lateral(&self, requirement: &Requirement) -> (EnvelopePoint, Wheel) {
+        let w = self.problem.wheel.weight_fraction.hi;
+        self.radii(self.settings.radius_scan)
+            .iter()
+            .map(|&r| self.best_lateral_at(requirement, w, r))
+            .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
+            .expect("at least one radius")
+    }
+
+    fn diagnosis(
+        &self,
+        mode: Mode,
+        requirement: &Requirement,
+        best: EnvelopePoint,
+        wheel: Wheel,
+    ) -> Diagnosis {
+        let express = |p: EnvelopePoint| EnvelopePoint {
+            value: requirement.express(p.value),
+            ..p
+        };
+        let stable_cables = if mode == Mode::Longitudinal {
+            let d = &self.problem.envelope.drag_to_weight;
+            // One entry when the range is a single D/W.
+            let ends: &[f64] = if d.lo == d.hi { &[d.lo] } else { &[d.lo, d.hi] };
+            ends.iter()
+                .map(|&delta| {
+                    let cables = stable_cable_lengths(
+                        &self.problem.system,
+                        &wheel,
+                        mode,
+                        delta,
+                        requirement,
+                    );
+                    (delta, cables)
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        Diagnosis {
+            mode,
+            requirement: *requirement,
+            worst: express(best),
+            best_value: requirement.express(best.value),
+            best_wheel: wheel,
+            stable_cables,
+        }
+    }
+
+    /// Why nothing is feasible: a longitudinal requirement no allowed `B'`
+    /// meets, else a lateral one no allowed wheel meets, else the lateral
+    /// requirement that comes closest to failing (each alone can be met,
+    /// but not all of them together with the tip-speed limit).
+    pub fn diagnose(&self) -> Diagnosis {
+        let longitudinal = &self.problem.stability.longitudinal.list;
+        for requirement in longitudinal {
+            let (best, wheel) = self.best_longitudinal(requirement);
+            if !requirement.met_by(requirement.express(best.value)) {
+                return self.diagnosis(Mode::Longitudinal, requirement, best, wheel);
+            }
+        }
+        let mut closest: Option<(f64, Requirement, EnvelopePoint, Wheel)> = None;
+        for requirement in &self.problem.stability.lateral.list {
+            let (best, wheel) = self.best_lateral(requirement);
+            let value = requirement.express(best.value);
+            if !requirement.met_by(value) {
+                return self.diagnosis(Mode::Lateral, requirement, best, wheel);
+            }
+            // How far beyond its bound the best is, relative to the bound.
+            let room = if requirement.kind.larger_is_better() {
+                value / requirement.value.max(f64::MIN_POSITIVE)
+            } else {
+                requirement.value / value
+            };
+            if closest.is_none_or(|c| room < c.0) {
+                closest = Some((room, *requirement, best, wheel));
+            }
+        }
+        let (_, requirement, best, wheel) = match closest {
+            Some(c) => c,
+            None => {
+                let requirement = longitudinal[0];
+                let (best, wheel) = self.best_longitudinal(&requirement);
+                (0.0, requirement, best, wheel)
+            }
+        };
+        let mode = if self.problem.stability.lateral.list.contains(&requirement) {
+            Mode::Lateral
+        } else {
+            Mode::Longitudinal
+        };
+        self.diagnosis(mode, &requirement, best, wheel)
+    }
+}
+
+/// The grid of the root-based margins, which cost more than `η`.
+fn coarse() -> GridSize {
+    GridSize {
+        drag_to_weight: 9,
+        cable_length: 5,
+    }
+}

@@ -1,0 +1,235 @@
+//! The `check` command's output for one design: text for people and JSON
+//! for scripts, with the same numbers as a front point of `front.json`.
+
+use model::Wheel;
+use optimizer::check::CheckReport;
+use optimizer::envelope::EnvelopePoint;
+use optimizer::problem::Problem;
+use optimizer::requirement::Kind;
+use optimizer::{ModeReport, RequirementCheck, Verdict};
+use serde::Serialize;
+
+use crate::front::{ModeRecord, WheelRecord};
+use crate::text::significant;
+
+/// Digits of numbers in the text: enough to see a margin against its bound.
+const DIGITS: u32 = 6;
+
+#[derive(Serialize)]
+struct CheckFile {
+    wheel: WheelRecord,
+    lateral: CheckedMode,
+    longitudinal: CheckedMode,
+    limits: Vec<LimitRecord>,
+    pass: bool,
+    units_of: crate::front::UnitsOf,
+}
+
+#[derive(Serialize)]
+struct CheckedMode {
+    #[serde(flatten)]
+    worst: ModeRecord,
+    checks: Vec<CheckRecord>,
+    pass: bool,
+}
+
+#[derive(Serialize)]
+struct CheckRecord {
+    kind: &'static str,
+    required: f64,
+    /// `"proven"`, `"fails"` or `"unproven"`.
+    verdict: &'static str,
+    /// Where it fails or could not be decided, with the margin there.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    at: Option<PointRecord>,
+}
+
+#[derive(Serialize)]
+struct PointRecord {
+    value: f64,
+    drag_to_weight: f64,
+    cable_length: f64,
+}
+
+#[derive(Serialize)]
+struct LimitRecord {
+    key: &'static str,
+    value: f64,
+    bound: f64,
+    upper: bool,
+}
+
+fn point(p: &EnvelopePoint) -> PointRecord {
+    PointRecord {
+        value: p.value,
+        drag_to_weight: p.drag_to_weight,
+        cable_length: p.cable_length,
+    }
+}
+
+fn verdict_name(check: &RequirementCheck) -> (&'static str, Option<PointRecord>) {
+    match &check.verdict {
+        Verdict::Proven(_) => ("proven", None),
+        Verdict::Fails(at) => ("fails", Some(point(at))),
+        Verdict::Unproven(at) => ("unproven", Some(point(at))),
+    }
+}
+
+fn checked_mode(report: &ModeReport) -> CheckedMode {
+    CheckedMode {
+        worst: ModeRecord::new(report),
+        checks: report
+            .checks
+            .iter()
+            .map(|c| {
+                let (verdict, at) = verdict_name(c);
+                CheckRecord {
+                    kind: c.requirement.kind.name(),
+                    required: c.requirement.value,
+                    verdict,
+                    at,
+                }
+            })
+            .collect(),
+        pass: report.met(),
+    }
+}
+
+/// `check --json`: the wheel, each mode's worst cases, verdicts and proofs
+/// (the keys of a `front.json` point, plus `checks`), the limits broken.
+pub fn check_json(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Vec<u8> {
+    let file = CheckFile {
+        wheel: WheelRecord::new(problem, wheel),
+        lateral: checked_mode(&report.lateral),
+        longitudinal: checked_mode(&report.longitudinal),
+        limits: report
+            .limits
+            .iter()
+            .map(|l| LimitRecord {
+                key: l.key,
+                value: l.value,
+                bound: l.bound,
+                upper: l.upper,
+            })
+            .collect(),
+        pass: report.pass(),
+        units_of: crate::front::UnitsOf::new(problem.system.units),
+    };
+    let mut json = serde_json::to_vec_pretty(&file).expect("plain structs serialise to JSON");
+    json.push(b'\n');
+    json
+}
+
+fn number(x: f64) -> String {
+    significant(x, DIGITS)
+}
+
+fn with_unit(x: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        number(x)
+    } else {
+        format!("{} {unit}", number(x))
+    }
+}
+
+/// `check`'s text: the design, each requirement's verdict with its proof or
+/// counterexample, each margin's sampled worst case, the limits, and the
+/// verdict.
+pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> String {
+    let units = problem.system.units;
+    let ft = units.length();
+    let mass = problem.system.mass(wheel);
+    let mut out = format!(
+        "wheel: {} of {} (W1/W {}), radius {} {ft}, spin {} rad/s (tip {}), \
+         angular momentum {}, spin energy {}\n",
+        wheel.shape.name(),
+        with_unit(wheel.fraction * problem.system.load.weight, units.force()),
+        number(wheel.fraction),
+        number(wheel.radius),
+        number(wheel.spin),
+        with_unit(wheel.tip_speed(), units.speed()),
+        with_unit(mass.h, units.angular_momentum()),
+        with_unit(mass.spin_energy(), units.energy()),
+    );
+    let (d, l) = (
+        &problem.envelope.drag_to_weight,
+        &problem.envelope.cable_length,
+    );
+    out += &format!(
+        "envelope: D/W {}–{}, cable {}–{} {ft}\n",
+        number(d.lo),
+        number(d.hi),
+        number(l.lo),
+        number(l.hi)
+    );
+    let at = |p: &EnvelopePoint| {
+        format!(
+            "at D/W {}, cable {} {ft}",
+            number(p.drag_to_weight),
+            number(p.cable_length)
+        )
+    };
+    for report in [&report.lateral, &report.longitudinal] {
+        let mode = report.mode.name();
+        for check in &report.checks {
+            let r = &check.requirement;
+            let sign = if r.kind.larger_is_better() {
+                "≥"
+            } else {
+                "≤"
+            };
+            let required = format!(
+                "{} {sign} {}",
+                r.kind.name(),
+                with_unit(r.value, r.kind.unit())
+            );
+            let verdict = match &check.verdict {
+                Verdict::Proven(proof) => format!(
+                    "pass, proven over the continuous envelope ({} bound {}, {} boxes)",
+                    if r.kind.larger_is_better() {
+                        "lower"
+                    } else {
+                        "upper"
+                    },
+                    with_unit(proof.bound, r.kind.unit()),
+                    proof.boxes
+                ),
+                Verdict::Fails(p) => {
+                    format!("FAIL: {} {}", with_unit(p.value, r.kind.unit()), at(p))
+                }
+                Verdict::Unproven(p) => format!(
+                    "FAIL: not provable, the margin is within rounding of its bound \
+                     ({} {})",
+                    with_unit(p.value, r.kind.unit()),
+                    at(p)
+                ),
+            };
+            out += &format!("{mode:<13} {required}: {verdict}\n");
+        }
+        out += &format!(
+            "{mode:<13} worst (sampled): η {} {}; ζ {} {}; σ {} (t½ {}) {}\n",
+            number(report.eta.value),
+            at(&report.eta),
+            number(report.damping.value),
+            at(&report.damping),
+            with_unit(report.decay_rate.value, Kind::DecayRate.unit()),
+            with_unit(report.half_time().value, Kind::HalfTime.unit()),
+            at(&report.decay_rate),
+        );
+    }
+    for limit in &report.limits {
+        out += &format!(
+            "limit {}: {} is {} the allowed {} — FAIL\n",
+            limit.key,
+            number(limit.value),
+            if limit.upper { "above" } else { "below" },
+            number(limit.bound)
+        );
+    }
+    out += if report.pass() {
+        "the design passes: every requirement proven over the continuous envelope, every limit kept\n"
+    } else {
+        "the design FAILS\n"
+    };
+    out
+}
