@@ -1,8 +1,9 @@
 //! Solver speed, from one margin evaluation up to the whole Pareto front
-//! of the seed's 8×8×20 ft container (`problems/container-8x8x20.toml`).
+//! of the 8×8×20 ft container (`problems/container-8x8x20.toml`).
 //!
 //! * `margin/*`: one evaluation at one envelope point, as the solver's
-//!   inner loop makes it (the flight condition already worked out).
+//!   inner loop makes it (the flight condition already worked out), and
+//!   one proof of a mode's requirement over the continuous envelope.
 //! * `envelope/*`: one design's worst case over the continuous envelope,
 //!   on the default 21×11 grid.
 //! * `design/*`: one certified minimum-energy design at a fixed wheel weight.
@@ -22,10 +23,14 @@ use criterion::measurement::WallTime;
 use criterion::{
     BenchmarkGroup, BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main,
 };
-use model::{FlightCondition, MassProperties, Mode};
+use model::family::{self, AeroConstants, Inertias};
+use model::{FlightCondition, MassProperties, Mode, Scales, Wheel};
 use optimizer::envelope::{self, EnvelopePoint, GridSize};
-use optimizer::problem::{MarginRequirement, Problem};
-use optimizer::spin::lateral_spin_interval;
+use optimizer::margins::DesignMargins;
+use optimizer::problem::Problem;
+use optimizer::proof::Prover;
+use optimizer::requirement::Kind;
+use optimizer::spin::feasible_spins;
 use optimizer::{Solution, SolveSettings, Status};
 use stability::quartic_eta;
 
@@ -41,19 +46,14 @@ fn problem() -> Problem {
         .expect("the shipped example parses")
 }
 
-fn hurwitz(requirement: MarginRequirement) -> f64 {
-    match requirement {
-        MarginRequirement::Hurwitz(c) => c,
-        other => panic!("{PROBLEM} uses hurwitz margins, not {other:?}"),
-    }
-}
-
 /// Required η of each mode.
 fn required(problem: &Problem, mode: Mode) -> f64 {
-    match mode {
-        Mode::Lateral => hurwitz(problem.stability.lateral),
-        Mode::Longitudinal => hurwitz(problem.stability.longitudinal),
-    }
+    problem
+        .stability
+        .of(mode)
+        .get(Kind::Hurwitz)
+        .expect("the example uses hurwitz margins")
+        .value
 }
 
 /// A rayon pool of `threads` threads (`None`: one per core); whatever
@@ -88,7 +88,7 @@ fn check_front(problem: &Problem, settings: &SolveSettings, solution: &Solution)
     }
     for point in points {
         for mode in Mode::ALL {
-            let margin = point.certificate.of(mode).value;
+            let margin = point.mode(mode).eta.value;
             assert!(
                 margin >= required(problem, mode) - MARGIN_ROUNDING,
                 "{} margin {margin} at W1 = {}",
@@ -102,6 +102,7 @@ fn check_front(problem: &Problem, settings: &SolveSettings, solution: &Solution)
 /// The lightest design of the front, where the lateral margin is active:
 /// the operating point of the smaller benches.
 struct Design {
+    wheel: Wheel,
     mass: MassProperties,
     /// Each mode's certified worst case.
     worst: [EnvelopePoint; 2],
@@ -113,8 +114,9 @@ fn lightest_design(problem: &Problem) -> Design {
     check_front(problem, &settings, &solution);
     let point = &solution.points[0];
     Design {
+        wheel: point.wheel,
         mass: problem.system.mass(&point.wheel),
-        worst: Mode::ALL.map(|mode| point.certificate.of(mode)),
+        worst: Mode::ALL.map(|mode| point.mode(mode).eta),
     }
 }
 
@@ -123,7 +125,8 @@ fn eta(mode: Mode, mass: &MassProperties, flight: &FlightCondition, cable_length
 }
 
 /// (a) One margin evaluation at one envelope point: each mode's η at its
-/// worst case, and the lateral spin interval there.
+/// worst case, the spins meeting the lateral requirement there, and the
+/// proof of each mode's requirement over the whole envelope.
 fn margin(c: &mut Criterion) {
     let problem = problem();
     let design = lightest_design(&problem);
@@ -134,7 +137,7 @@ fn margin(c: &mut Criterion) {
         let value = eta(mode, &design.mass, &flight, l);
         assert!(
             (value - worst.value).abs() <= 1e-12,
-            "{} η {value}, certificate says {}",
+            "{} η {value}, the front says {}",
             mode.name(),
             worst.value
         );
@@ -154,64 +157,77 @@ fn margin(c: &mut Criterion) {
         });
     }
 
+    // The spins meeting the lateral requirement at the critical point, in
+    // the load's units, as the solver computes them.
     let [worst, _] = design.worst;
-    let flight = problem.system.flight(worst.drag_to_weight);
-    let l = worst.cable_length;
-    let c_lat = required(&problem, Mode::Lateral);
-    let interval = lateral_spin_interval(&design.mass, &flight, l, c_lat);
-    // The design spins as slowly as the margin allows at its critical point.
-    let s = design.mass.h * design.mass.h / design.mass.a_roll;
-    assert!(
-        (interval.lo / s - 1.0).abs() <= 1e-6 && interval.hi > s,
-        "spin interval {interval:?}, design s = {s}"
+    let scales = Scales::natural(&problem.system);
+    let aero = AeroConstants::new(&problem.system, &scales);
+    let inertias: Inertias<f64> = family::inertias(
+        &problem.system,
+        design.wheel.shape,
+        design.wheel.fraction,
+        design.wheel.radius,
+        &scales,
     );
-    group.bench_function("lateral_spin_interval", |b| {
+    let flight = FlightCondition::new(&aero, worst.drag_to_weight);
+    let u = scales.length / worst.cable_length;
+    let region = problem.stability.lateral.list[0].region(&scales);
+    let spins = feasible_spins(&inertias, &flight, u, &region);
+    // The design spins as slowly as the margin allows at its critical point.
+    let h = inertias.polar * design.wheel.spin * scales.time;
+    let s = h * h / inertias.roll;
+    let lowest = spins.min().expect("the design's spin is in the set");
+    assert!(
+        (lowest / s - 1.0).abs() <= 1e-6,
+        "spins {spins:?}, design s = {s}"
+    );
+    group.bench_function("lateral_spin_set", |b| {
         b.iter(|| {
-            lateral_spin_interval(
-                black_box(&design.mass),
+            feasible_spins(
+                black_box(&inertias),
                 black_box(&flight),
-                black_box(l),
-                black_box(c_lat),
+                black_box(u),
+                black_box(&region),
             )
         })
     });
+
+    let prover = Prover::new(&problem.system, &problem.envelope);
+    let enclosed = prover.enclose(&design.wheel);
+    for mode in Mode::ALL {
+        let region = problem.stability.of(mode).list[0].region(prover.scales());
+        assert!(prover.prove(mode, &enclosed, &region).proven());
+        group.bench_function(format!("proof/{}", mode.name()), |b| {
+            b.iter(|| prover.prove(mode, black_box(&enclosed), &region))
+        });
+    }
     group.finish();
 }
 
-/// (b) One design's worst case over the envelope, default grid, as the
-/// solver searches it (`minimize`) and as it certifies it
-/// (`minimize_certified`: confirmed on a grid ten times denser).
+/// (b) One design's sampled worst case over the envelope, default grid
+/// (`minimize`), and confirmed on a grid ten times denser
+/// (`minimize_dense`, which the proofs make unnecessary).
 fn worst_case(c: &mut Criterion) {
     let problem = problem();
     let design = lightest_design(&problem);
     let grid = GridSize::default();
+    let margins = DesignMargins::new(&problem.system, &design.wheel);
     let mut group = c.benchmark_group("envelope");
-    for (mode, certified) in Mode::ALL.into_iter().zip(design.worst) {
-        // The margin exactly as `solve` evaluates it.
-        let f = envelope::QuarticEta {
-            mode,
-            mass: design.mass,
-        };
-        let search = envelope::minimize(&problem.system, &problem.envelope, grid, &f);
-        let dense = envelope::minimize_certified(&problem.system, &problem.envelope, grid, &f);
-        // The certificate is what `solve` reported for this wheel, and the
+    for (mode, reported) in Mode::ALL.into_iter().zip(design.worst) {
+        let f = margins.along(mode, Kind::Hurwitz);
+        let search = envelope::minimize(&problem.envelope, grid, &f);
+        let dense = envelope::minimize_dense(&problem.envelope, grid, &f);
+        // The search is what `solve` reported for this wheel, and the
         // denser search can only find a lower worst case.
-        assert_eq!(dense.point, certified, "{} certificate", mode.name());
+        assert_eq!(search.point, reported, "{} worst case", mode.name());
         assert!(dense.point.value <= search.point.value);
         assert!(search.point.value - dense.point.value <= 1e-9);
         assert!(search.evaluations > grid.points() as u64);
         group.bench_function(format!("minimize/{}", mode.name()), |b| {
-            b.iter(|| envelope::minimize(&problem.system, &problem.envelope, black_box(grid), &f))
+            b.iter(|| envelope::minimize(&problem.envelope, black_box(grid), &f))
         });
-        group.bench_function(format!("minimize_certified/{}", mode.name()), |b| {
-            b.iter(|| {
-                envelope::minimize_certified(
-                    &problem.system,
-                    &problem.envelope,
-                    black_box(grid),
-                    &f,
-                )
-            })
+        group.bench_function(format!("minimize_dense/{}", mode.name()), |b| {
+            b.iter(|| envelope::minimize_dense(&problem.envelope, black_box(grid), &f))
         });
     }
     group.finish();
@@ -270,7 +286,7 @@ fn design(c: &mut Criterion) {
         expected.spin_energy
     );
     for mode in Mode::ALL {
-        assert!(design.certificate.of(mode).value >= required(&problem, mode) - MARGIN_ROUNDING);
+        assert!(design.mode(mode).eta.value >= required(&problem, mode) - MARGIN_ROUNDING);
     }
     let mut group = solve_group(c, "design");
     group.bench_function(BenchmarkId::new("at_weight", "threads/1"), |b| {

@@ -86,12 +86,12 @@ fn solve_writes_a_front_that_reads_back_the_same_from_json_and_csv() {
 
     let mut csv = csv::Reader::from_path(dir.join("front.csv")).unwrap();
     let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
-    assert_eq!(
-        header.join(","),
+    // The original columns come first, in their original order.
+    assert!(header.join(",").starts_with(
         "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,angular_momentum,spin_energy,\
          lateral_margin,lateral_drag_to_weight,lateral_cable_length,longitudinal_margin,\
-         longitudinal_drag_to_weight,longitudinal_cable_length"
-    );
+         longitudinal_drag_to_weight,longitudinal_cable_length,"
+    ));
     let rows: Vec<csv::StringRecord> = csv.records().map(Result::unwrap).collect();
     assert_eq!(rows.len(), points.len());
     for (row, p) in rows.iter().zip(points) {

@@ -6,6 +6,13 @@
 
 use model::{Aero, Load, Mode, SlungLoad, Units, Wheel, WheelShape, lateral_quartic};
 use optimizer::cable::{StableCables, stable_cable_lengths};
+use optimizer::requirement::{Kind, Requirement};
+
+/// Plain stability: a Hurwitz margin above 0, the source paper's criterion.
+const STABLE: Requirement = Requirement {
+    kind: Kind::Hurwitz,
+    value: 0.0,
+};
 
 /// Brent solves each crossing to 1e-13 ft; what limits the crossing is the
 /// rounding of `η = 1 − a0a3/(a1a2) − a1a4/(a2a3)` near zero divided by its
@@ -260,7 +267,8 @@ fn longitudinal_critical_length_is_designs_closed_form() {
                 let context = format!("{:?} {wheel:?}, D/W {delta}", system.load);
                 let expected = longitudinal_closed_form(&system, &wheel, delta);
                 assert_in_scanned_range(&system, expected, &context);
-                let cables = stable_cable_lengths(&system, &wheel, Mode::Longitudinal, delta, 0.0);
+                let cables =
+                    stable_cable_lengths(&system, &wheel, Mode::Longitudinal, delta, &STABLE);
                 assert_stable_above(&cables, expected, &context);
             }
         }
@@ -276,7 +284,8 @@ fn spin_leaves_the_longitudinal_floor_unchanged() {
             for delta in DRAG_TO_WEIGHT {
                 let length = |spin: f64| {
                     let spun = Wheel { spin, ..wheel };
-                    stable_cable_lengths(&system, &spun, Mode::Longitudinal, delta, 0.0).shortest()
+                    stable_cable_lengths(&system, &spun, Mode::Longitudinal, delta, &STABLE)
+                        .shortest()
                 };
                 let (still, fast) = (length(0.0), length(2000.0));
                 assert_eq!(still, fast, "{:?} {wheel:?}, D/W {delta}", system.load);
@@ -295,7 +304,7 @@ fn lateral_critical_length_is_designs_closed_form() {
                 let context = format!("{:?} {wheel:?}, D/W {delta}", system.load);
                 let expected = lateral_closed_form(&system, &wheel, delta);
                 assert_in_scanned_range(&system, expected, &context);
-                let cables = stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, 0.0);
+                let cables = stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, &STABLE);
                 assert_stable_above(&cables, expected, &context);
             }
         }
@@ -316,7 +325,8 @@ fn spin_lowers_the_lateral_critical_length_monotonically() {
                     let context = format!("{:?} {spun:?}, D/W {delta}", system.load);
                     let expected = lateral_closed_form(&system, &spun, delta);
                     assert_in_scanned_range(&system, expected, &context);
-                    let cables = stable_cable_lengths(&system, &spun, Mode::Lateral, delta, 0.0);
+                    let cables =
+                        stable_cable_lengths(&system, &spun, Mode::Lateral, delta, &STABLE);
                     assert_stable_above(&cables, expected, &context);
                     assert!(
                         cables.shortest() < previous,
@@ -346,8 +356,8 @@ fn critical_lengths_do_not_depend_on_the_unit_system() {
                 radius: 3.0 * 0.3048,
                 ..wheel_ft
             };
-            let feet = stable_cable_lengths(&imperial, &wheel_ft, mode, delta, 0.0).shortest();
-            let metres = stable_cable_lengths(&si, &wheel_m, mode, delta, 0.0).shortest();
+            let feet = stable_cable_lengths(&imperial, &wheel_ft, mode, delta, &STABLE).shortest();
+            let metres = stable_cable_lengths(&si, &wheel_m, mode, delta, &STABLE).shortest();
             assert_relative(metres / 0.3048, feet, 1e-5, mode.name());
         }
     }
@@ -380,7 +390,7 @@ fn seed_eq6_is_the_longitudinal_length_without_the_secant() {
         let system = SlungLoad { aero, ..base };
         for delta in DRAG_TO_WEIGHT {
             let numeric =
-                stable_cable_lengths(&system, &Wheel::none(), Mode::Longitudinal, delta, 0.0)
+                stable_cable_lengths(&system, &Wheel::none(), Mode::Longitudinal, delta, &STABLE)
                     .shortest();
             let ratio = numeric / seed_eq6(&aero, delta);
             assert_relative(
@@ -411,7 +421,8 @@ fn seed_eq7_is_the_lateral_length() {
                         spin,
                     };
                     let numeric =
-                        stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, 0.0).shortest();
+                        stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, &STABLE)
+                            .shortest();
                     let seed = seed_eq7(&system.aero, delta, w, r, spin);
                     assert_relative(numeric, seed, 2e-3, &format!("{wheel:?}, D/W {delta}"));
                     compared += 1;
@@ -447,7 +458,7 @@ fn hand_checks_of_the_formats_example() {
             Mode::Lateral => lateral_closed_form(&system, &wheel, delta),
             Mode::Longitudinal => longitudinal_closed_form(&system, &wheel, delta),
         };
-        let cables = stable_cable_lengths(&system, &wheel, mode, delta, 0.0);
+        let cables = stable_cable_lengths(&system, &wheel, mode, delta, &STABLE);
         assert_stable_above(&cables, expected, &context);
         assert!(
             (cables.shortest() - rounded).abs() <= 1.0,
@@ -482,7 +493,7 @@ fn no_stable_cable_when_a_coefficient_is_negative() {
         let system = SlungLoad { aero, ..base };
         for wheel in wheels(&system) {
             for delta in DRAG_TO_WEIGHT {
-                let cables = stable_cable_lengths(&system, &wheel, mode, delta, 0.0);
+                let cables = stable_cable_lengths(&system, &wheel, mode, delta, &STABLE);
                 let context = format!("{} {aero:?} {wheel:?}, D/W {delta}", mode.name());
                 assert!(cables.intervals.is_empty(), "{context}: {cables:?}");
                 assert_eq!(cables.shortest(), f64::INFINITY, "{context}");
@@ -531,7 +542,7 @@ fn weak_side_force_makes_the_lateral_bound_an_upper_one() {
                 let a = lateral_quartic(&mass, &flight, l);
                 assert!(a.iter().all(|&c| c > 0.0), "{context}, l {l}: {a:?}");
             }
-            let cables = stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, 0.0);
+            let cables = stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, &STABLE);
             assert_eq!(cables.intervals.len(), 1, "{context}: {cables:?}");
             let (lo, hi) = cables.intervals[0];
             assert_eq!(lo, 0.0, "{context}: {cables:?}");

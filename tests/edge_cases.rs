@@ -8,7 +8,8 @@
 //! quartics (which `seed_equations.rs` proves against the seed's matrices).
 
 use model::{Mode, Wheel};
-use optimizer::problem::{MarginRequirement, Problem};
+use optimizer::problem::Problem;
+use optimizer::requirement::Kind;
 use optimizer::{Diagnosis, FrontPoint, Solution, SolveSettings, Status};
 
 mod common;
@@ -36,18 +37,13 @@ fn solve(problem: &Problem, points: usize) -> Solution {
     optimizer::solve(problem, &settings, &|_, _| {}).expect("hurwitz requirements")
 }
 
-fn threshold(requirement: MarginRequirement) -> f64 {
-    match requirement {
-        MarginRequirement::Hurwitz(eta) => eta,
-        other => panic!("these problems require Hurwitz margins, not {other:?}"),
-    }
-}
-
 fn required(problem: &Problem, mode: Mode) -> f64 {
-    threshold(match mode {
-        Mode::Lateral => problem.stability.lateral,
-        Mode::Longitudinal => problem.stability.longitudinal,
-    })
+    problem
+        .stability
+        .of(mode)
+        .get(Kind::Hurwitz)
+        .expect("these problems require Hurwitz margins")
+        .value
 }
 
 /// Seed Eq. (5): `η = Δ3/(a1a2a3) = 1 − a0a3/(a1a2) − a1a4/(a2a3)` when
@@ -173,8 +169,8 @@ fn assert_longitudinal_floor_diagnosed(problem: &Problem, diagnosis: &Diagnosis)
             vec![d.lo, d.hi]
         }
     );
-    assert!(diagnosis.best_margin < diagnosis.required);
-    assert!(diagnosis.best_margin.is_finite());
+    assert!(diagnosis.best_value < diagnosis.requirement.value);
+    assert!(diagnosis.best_value.is_finite());
 }
 
 /// Every front point meets both requirements on a dense envelope grid and
@@ -415,10 +411,10 @@ fn touching_weight_fraction_bounds_below_the_lightest_feasible_are_diagnosed() {
     };
     assert_eq!(diagnosis.mode, Mode::Lateral);
     assert_eq!(diagnosis.best_wheel.fraction, 0.01);
-    assert!(diagnosis.best_margin < 0.01 && diagnosis.best_margin.is_finite());
+    assert!(diagnosis.best_value < 0.01 && diagnosis.best_value.is_finite());
     // The best margin is reached by the wheel it names.
     let worst = worst_on_grid(&problem, &diagnosis.best_wheel, Mode::Lateral, 41);
-    assert!(diagnosis.best_margin <= worst + 1e-12);
+    assert!(diagnosis.best_value <= worst + 1e-12);
 }
 
 #[test]
@@ -495,7 +491,7 @@ fn a_longitudinal_requirement_of_zero_holds_on_the_boundary_not_below_it() {
     let solution = solve(&problem, 5);
     assert_eq!(solution.status, Status::Optimal);
     for p in &solution.points {
-        assert!(p.certificate.longitudinal.value >= 0.0);
+        assert!(p.longitudinal.eta.value >= 0.0);
         assert!(worst_on_grid(&problem, &p.wheel, Mode::Longitudinal, 61) >= -1e-12);
     }
 }
@@ -702,7 +698,7 @@ fn the_envelope_worst_case_of_a_partly_infinite_or_undefined_function_lies_insid
     type Case = (
         &'static str,
         (f64, f64),
-        Box<dyn Fn(&model::FlightCondition, f64) -> f64 + Sync>,
+        Box<dyn Fn(f64, f64) -> f64 + Sync>,
     );
     let cases: Vec<Case> = vec![
         ("+∞ everywhere", (inf, inf), Box::new(|_, _| f64::INFINITY)),
@@ -730,8 +726,8 @@ fn the_envelope_worst_case_of_a_partly_infinite_or_undefined_function_lies_insid
     ];
     for (name, (lo, hi), f) in &cases {
         for found in [
-            optimizer::envelope::minimize(&problem.system, &env, Default::default(), f),
-            optimizer::envelope::minimize_certified(&problem.system, &env, Default::default(), f),
+            optimizer::envelope::minimize(&env, Default::default(), f),
+            optimizer::envelope::minimize_dense(&env, Default::default(), f),
         ] {
             let p = found.point;
             assert!(

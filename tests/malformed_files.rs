@@ -14,7 +14,8 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use optimizer::error::ProblemError;
-use optimizer::problem::{MarginRequirement, Problem, Range};
+use optimizer::problem::{Problem, Range};
+use optimizer::requirement::Kind;
 
 mod common;
 use common::root;
@@ -539,14 +540,17 @@ fn assert_trustworthy(problem: &Problem, text: &str, mutation: &Mutation) {
         "{}",
         context()
     );
-    for requirement in [problem.stability.lateral, problem.stability.longitudinal] {
-        let ok = match requirement {
-            MarginRequirement::Hurwitz(x) | MarginRequirement::Damping(x) => {
-                (0.0..1.0).contains(&x)
-            }
-            MarginRequirement::DecayRate(x) => x.is_finite() && x >= 0.0,
-        };
-        assert!(ok, "{requirement:?}: {}", context());
+    for requirements in [&problem.stability.lateral, &problem.stability.longitudinal] {
+        assert!(!requirements.list.is_empty(), "{}", context());
+        for requirement in &requirements.list {
+            let x = requirement.value;
+            let ok = match requirement.kind {
+                Kind::Hurwitz | Kind::Damping => (0.0..1.0).contains(&x),
+                Kind::DecayRate => x.is_finite() && x >= 0.0,
+                Kind::HalfTime => x.is_finite() && x > 0.0,
+            };
+            assert!(ok, "{requirement:?}: {}", context());
+        }
     }
     assert!(
         (2..=10_000).contains(&problem.front.points),

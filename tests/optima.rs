@@ -28,11 +28,10 @@ fn solved(problem: &Problem) -> Solution {
     solve(problem, &SolveSettings::for_problem(problem), &|_, _| {}).expect("solver starts")
 }
 
-fn hurwitz(req: &optimizer::problem::MarginRequirement) -> f64 {
-    match req {
-        optimizer::problem::MarginRequirement::Hurwitz(c) => *c,
-        other => panic!("examples use hurwitz margins, not {other:?}"),
-    }
+fn hurwitz(req: &optimizer::requirement::ModeRequirements) -> f64 {
+    req.get(optimizer::requirement::Kind::Hurwitz)
+        .expect("examples use hurwitz margins")
+        .value
 }
 
 fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
@@ -202,7 +201,7 @@ fn every_front_point_is_stable_on_a_grid_ten_times_denser_than_the_solver() {
                 }
             }
             // The certificate's worst case is no higher than what the grid saw.
-            let cert = point.certificate.lateral;
+            let cert = point.lateral.eta;
             let seen = worst_eta(&problem, &point.wheel, Mode::Lateral);
             assert!(
                 cert.value <= seen + 1e-12,
@@ -323,8 +322,8 @@ fn certificates_are_confirmed_on_the_dense_grid() {
             .map(move |l| quartic_eta(&model::lateral_quartic(&mass, &flight, l)))
         })
         .fold(f64::INFINITY, f64::min);
-        assert!(p.certificate.lateral.value <= coarse + 1e-15);
-        let at = p.certificate.lateral;
+        assert!(p.lateral.eta.value <= coarse + 1e-15);
+        let at = p.lateral.eta;
         let recomputed = quartic_eta(&model::lateral_quartic(
             &mass,
             &problem.system.flight(at.drag_to_weight),
@@ -351,7 +350,7 @@ fn a_single_weight_is_solved_like_a_front_point() {
             .expect("500 lbf is feasible");
     let expected = brute_force_energy(&problem, fraction);
     assert!((design.spin_energy - expected).abs() <= 1e-6 * expected);
-    assert!(design.certificate.lateral.value >= hurwitz(&problem.stability.lateral));
+    assert!(design.lateral.eta.value >= hurwitz(&problem.stability.lateral));
     // Below the lightest feasible wheel there is no design.
     let solution = solved(&problem);
     let lightest = solution.points[0].wheel.fraction;

@@ -18,7 +18,8 @@
 //! is positive and `η = Δ3/(a1a2a3)` meets its requirement.
 
 use model::{Mode, Units, Wheel, WheelShape};
-use optimizer::problem::{MarginRequirement, Problem};
+use optimizer::problem::Problem;
+use optimizer::requirement::Kind;
 use optimizer::{Diagnosis, FrontPoint, SolveSettings, Status};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -455,18 +456,13 @@ fn linspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
     })
 }
 
-fn threshold(requirement: MarginRequirement) -> f64 {
-    match requirement {
-        MarginRequirement::Hurwitz(eta) => eta,
-        other => panic!("the random problems require Hurwitz margins, not {other:?}"),
-    }
-}
-
 fn required(problem: &Problem, mode: Mode) -> f64 {
-    threshold(match mode {
-        Mode::Lateral => problem.stability.lateral,
-        Mode::Longitudinal => problem.stability.longitudinal,
-    })
+    problem
+        .stability
+        .of(mode)
+        .get(Kind::Hurwitz)
+        .expect("these problems require Hurwitz margins")
+        .value
 }
 
 /// Every grid point of the envelope is stable in both modes with the
@@ -491,7 +487,7 @@ fn check_point_on_dense_grid(problem: &Problem, point: &FrontPoint) -> Result<()
                     "{name} η = {eta} < required {required} at D/W {delta}, cable {l}, wheel {:?}",
                     point.wheel
                 );
-                let claimed = point.certificate.of(mode).value;
+                let claimed = point.mode(mode).eta.value;
                 prop_assert!(
                     claimed <= eta + MARGIN_TOLERANCE + eta_rounding(&a),
                     "{name} certificate claims worst η {claimed} but η = {eta} at D/W {delta}, cable {l}"
@@ -567,12 +563,8 @@ fn check_front(problem: &Problem, points: &[FrontPoint]) -> Result<(), TestCaseE
         );
         let weight = w.fraction * problem.system.load.weight;
         prop_assert!((point.wheel_weight - weight).abs() <= 1e-12 * weight.max(1e-300));
-        check_envelope_point(problem, "lateral certificate", &point.certificate.lateral)?;
-        check_envelope_point(
-            problem,
-            "longitudinal certificate",
-            &point.certificate.longitudinal,
-        )?;
+        check_envelope_point(problem, "lateral certificate", &point.lateral.eta)?;
+        check_envelope_point(problem, "longitudinal certificate", &point.longitudinal.eta)?;
         check_point_on_dense_grid(problem, point)?;
     }
     // A front: heavier wheels, strictly less energy.
@@ -589,17 +581,20 @@ fn check_front(problem: &Problem, points: &[FrontPoint]) -> Result<(), TestCaseE
 }
 
 fn check_diagnosis(problem: &Problem, diagnosis: &Diagnosis) -> Result<(), TestCaseError> {
-    let b = diagnosis.best_margin;
+    let b = diagnosis.best_value;
     prop_assert!(
         b.is_finite() || b == f64::NEG_INFINITY,
         "best margin {b} is neither finite nor −∞"
     );
     prop_assert!(
-        b < diagnosis.required,
+        b < diagnosis.requirement.value,
         "infeasible, yet the best margin {b} meets the requirement {}: {diagnosis:?}",
-        diagnosis.required
+        diagnosis.requirement.value
     );
-    prop_assert_eq!(diagnosis.required, required(problem, diagnosis.mode));
+    prop_assert_eq!(
+        diagnosis.requirement.value,
+        required(problem, diagnosis.mode)
+    );
     check_envelope_point(problem, "diagnosis worst case", &diagnosis.worst)?;
     let bounds = &problem.wheel;
     let wheel = &diagnosis.best_wheel;
@@ -636,7 +631,9 @@ fn check_diagnosis(problem: &Problem, diagnosis: &Diagnosis) -> Result<(), TestC
             let longitudinal = quartic(problem, wheel, Mode::Longitudinal, delta, l);
             let eta = eq5_margin(&longitudinal);
             prop_assert!(
-                eta.is_some_and(|eta| eta > diagnosis.required - eta_rounding(&longitudinal)),
+                eta.is_some_and(
+                    |eta| eta > diagnosis.requirement.value - eta_rounding(&longitudinal)
+                ),
                 "the shortest stable cable {cable} at D/W {delta} is not stable just above: \
                  η({l}) = {eta:?}"
             );
@@ -655,9 +652,9 @@ fn solve_and_check(text: &str) -> Result<(), TestCaseError> {
     let solution = optimizer::solve(&problem, &settings, &|_, _| {})
         .map_err(|e| TestCaseError::fail(format!("solve failed: {e}")))?;
     prop_assert!(
-        solution.seconds.is_finite() && solution.seconds >= 0.0,
+        solution.info.seconds.is_finite() && solution.info.seconds >= 0.0,
         "seconds {}",
-        solution.seconds
+        solution.info.seconds
     );
     match &solution.status {
         Status::Optimal => check_front(&problem, &solution.points),

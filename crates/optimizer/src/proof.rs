@@ -105,6 +105,20 @@ pub struct EnclosedDesign {
     spin: Interval,
 }
 
+/// Each condition's value, divided by its scale where it has one (the
+/// scale is positive wherever the other conditions hold; where it is not
+/// shown positive the quotient is unbounded and proves nothing).
+fn normalised<T: Real>(conditions: &crate::requirement::Conditions<T>) -> Vec<T> {
+    conditions
+        .as_slice()
+        .iter()
+        .map(|c| match c.scale {
+            Some(scale) => c.value / scale,
+            None => c.value,
+        })
+        .collect()
+}
+
 /// A box of the envelope in `(δ, u)`.
 #[derive(Debug, Clone, Copy)]
 struct BoxXY {
@@ -203,7 +217,7 @@ impl Prover {
             }
         }
         let pending = (1u32 << region_conditions(region)) - 1;
-        let outcome = match search.prove_box(whole, pending, 0) {
+        let outcome = match search.prove_box(whole, pending) {
             Verdict::Proven => Outcome::Proven,
             Verdict::Refuted(at) => self.refuted(at),
             Verdict::Undecided(at) => self.undecided(at),
@@ -284,9 +298,9 @@ impl Search<'_> {
         let at_centre =
             self.quartic::<Interval>(Interval::point(centre.0), Interval::point(centre.1));
         let over_box = self.quartic::<Dual<2>>(Dual::variable(0, b.delta), Dual::variable(1, b.u));
-        let c_centre = self.region.conditions(&at_centre);
-        let c_box = self.region.conditions(&over_box);
-        let n = c_box.as_slice().len();
+        let c_centre = normalised(&self.region.conditions(&at_centre));
+        let c_box = normalised(&self.region.conditions(&over_box));
+        let n = c_box.len();
         let offsets = [
             b.delta - Interval::point(centre.0),
             b.u - Interval::point(centre.1),
@@ -294,9 +308,9 @@ impl Search<'_> {
         let mut ranges = [Interval::point(0.0); 6];
         let mut gradients = [[Interval::point(0.0); 2]; 6];
         for j in 0..n {
-            let natural = c_box.as_slice()[j].value;
+            let natural = c_box[j];
             let g = natural.gradient;
-            let mean_value = c_centre.as_slice()[j].value + g[0] * offsets[0] + g[1] * offsets[1];
+            let mean_value = c_centre[j] + g[0] * offsets[0] + g[1] * offsets[1];
             ranges[j] = natural.value.intersect(mean_value).unwrap_or(natural.value);
             gradients[j] = g;
         }
@@ -307,11 +321,9 @@ impl Search<'_> {
     fn at_point(&mut self, delta: f64, u: f64) -> [Interval; 6] {
         self.boxes += 1;
         let q = self.quartic::<Interval>(Interval::point(delta), Interval::point(u));
-        let c = self.region.conditions(&q);
+        let c = normalised(&self.region.conditions(&q));
         let mut out = [Interval::point(0.0); 6];
-        for (o, c) in out.iter_mut().zip(c.as_slice()) {
-            *o = c.value;
-        }
+        out[..c.len()].copy_from_slice(&c);
         out
     }
 
@@ -336,14 +348,14 @@ impl Search<'_> {
     }
 
     /// Proves the conditions in the bit set `pending` on box `b`.
-    fn prove_box(&mut self, b: BoxXY, pending: u32, depth: u32) -> Verdict {
+    fn prove_box(&mut self, b: BoxXY, pending: u32) -> Verdict {
         if self.boxes >= BOX_BUDGET {
             return Verdict::Undecided(self.stalled.unwrap_or(b));
         }
         let (ranges, gradients, n) = self.enclose(b);
         let mut open = 0u32;
-        for j in 0..n {
-            if pending & (1 << j) != 0 && !self.proves(j, ranges[j]) {
+        for (j, &range) in ranges.iter().enumerate().take(n) {
+            if pending & (1 << j) != 0 && !self.proves(j, range) {
                 open |= 1 << j;
             }
         }
@@ -353,8 +365,8 @@ impl Search<'_> {
         // A certain counterexample at the centre?
         let centre = (b.delta.mid(), b.u.mid());
         let values = self.at_point(centre.0, centre.1);
-        for j in 0..n {
-            if open & (1 << j) != 0 && self.refutes(j, values[j]) {
+        for (j, &value) in values.iter().enumerate().take(n) {
+            if open & (1 << j) != 0 && self.refutes(j, value) {
                 return Verdict::Refuted(BoxXY {
                     delta: Interval::point(centre.0),
                     u: Interval::point(centre.1),
@@ -363,13 +375,13 @@ impl Search<'_> {
         }
         // Conditions monotone in a variable are proven on one face.
         let mut rest = 0u32;
-        for j in 0..n {
+        for (j, &gradient) in gradients.iter().enumerate().take(n) {
             if open & (1 << j) == 0 {
                 continue;
             }
-            let face = self.monotone_face(b, gradients[j]);
+            let face = self.monotone_face(b, gradient);
             match face {
-                Some(face) => match self.prove_box(face, 1 << j, depth + 1) {
+                Some(face) => match self.prove_box(face, 1 << j) {
                     Verdict::Proven => {}
                     other => return other,
                 },
@@ -418,7 +430,7 @@ impl Search<'_> {
             ]
         };
         for half in halves {
-            match self.prove_box(half, rest, depth + 1) {
+            match self.prove_box(half, rest) {
                 Verdict::Proven => {}
                 other => return other,
             }

@@ -249,9 +249,11 @@ impl Region {
             Region::Decay { sigma } => {
                 Conditions::from_slice(&regions::decay_conditions(&quartic.a, k(sigma)))
             }
-            Region::Sector { zeta } => {
-                Conditions::from_slice(&regions::damping_conditions(&quartic.a, k(zeta)))
-            }
+            Region::Sector { zeta } => Conditions::from_slice(&regions::damping_conditions(
+                &quartic.a,
+                quartic.delta3,
+                k(zeta),
+            )),
         }
     }
 

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 
 use model::{Aero, Load, Units, WheelShape};
 use slungwheel_optimizer::error::ProblemError;
-use slungwheel_optimizer::problem::{MarginRequirement, Problem, Range};
+use slungwheel_optimizer::problem::{Problem, Range};
+use slungwheel_optimizer::requirement::{Kind, ModeRequirements, Requirement};
 
 const IMPERIAL: &str = include_str!("../../../problems/container-8x8x20.toml");
 const SI: &str = include_str!("../../../problems/container-si.toml");
@@ -106,10 +107,13 @@ fn imperial_example_has_the_stated_values() {
     assert_eq!(problem.wheel.radius, Range { lo: 0.3, hi: 3.5 });
     assert_eq!(problem.wheel.weight_fraction, Range { lo: 0.002, hi: 0.2 });
     assert_eq!(problem.wheel.max_tip_speed, 600.0);
-    assert_eq!(problem.stability.lateral, MarginRequirement::Hurwitz(0.01));
+    assert_eq!(
+        problem.stability.lateral,
+        ModeRequirements::one(Kind::Hurwitz, 0.01)
+    );
     assert_eq!(
         problem.stability.longitudinal,
-        MarginRequirement::Hurwitz(0.0)
+        ModeRequirements::one(Kind::Hurwitz, 0.0)
     );
     assert_eq!(problem.front.points, 30);
 }
@@ -217,11 +221,11 @@ fn every_margin_kind_is_read() {
     let problem = parsed(&text);
     assert_eq!(
         problem.stability.lateral,
-        MarginRequirement::DecayRate(0.05)
+        ModeRequirements::one(Kind::DecayRate, 0.05)
     );
     assert_eq!(
         problem.stability.longitudinal,
-        MarginRequirement::Damping(0.1)
+        ModeRequirements::one(Kind::Damping, 0.1)
     );
 }
 
@@ -473,20 +477,46 @@ fn margin_with_no_kind() {
     let text = edited("lateral = { hurwitz = 0.01 }", "lateral = {}");
     assert_message(
         &text,
-        "stability.lateral: expected exactly one of hurwitz, decay_rate, damping, found none",
+        "stability.lateral: expected at least one of hurwitz, decay_rate, half_time, damping, found none",
     );
 }
 
 #[test]
-fn margin_with_two_kinds() {
+fn several_kinds_are_all_required() {
     let text = edited(
         "lateral = { hurwitz = 0.01 }",
-        "lateral = { hurwitz = 0.01, damping = 0.1 }",
+        "lateral = { damping = 0.1, half_time = 120.0, hurwitz = 0.01 }",
+    );
+    let problem = parsed(&text);
+    assert_eq!(
+        problem.stability.lateral.list,
+        vec![
+            Requirement {
+                kind: Kind::Hurwitz,
+                value: 0.01
+            },
+            Requirement {
+                kind: Kind::HalfTime,
+                value: 120.0
+            },
+            Requirement {
+                kind: Kind::Damping,
+                value: 0.1
+            },
+        ]
+    );
+}
+
+#[test]
+fn a_half_time_must_be_positive() {
+    let text = edited(
+        "lateral = { hurwitz = 0.01 }",
+        "lateral = { half_time = 0.0 }",
     );
     assert_field_error(
         &text,
-        "stability.lateral",
-        "expected exactly one of hurwitz, decay_rate, damping, found damping and hurwitz",
+        "stability.lateral.half_time",
+        "0 is out of range; expected a number > 0 (s)",
     );
 }
 
@@ -499,7 +529,7 @@ fn margin_of_unknown_kind() {
     assert_field_error(
         &text,
         "stability.lateral.hurwtiz",
-        "unknown key; expected one of hurwitz, decay_rate, damping",
+        "unknown key; expected one of hurwitz, decay_rate, half_time, damping",
     );
 }
 

@@ -196,7 +196,7 @@ mod tests {
             message,
             "infeasible: the longitudinal mode cannot be stabilised on cables of 60–150 ft: \
              no spin changes it (spin does not enter Eq. 3) and even the best allowed wheel \
-             reaches a worst-case margin of \u{2212}0.531 at D/W 0.03, cable 10 ft \
+             reaches a worst-case Hurwitz margin η of \u{2212}0.531 at D/W 0.03, cable 10 ft \
              (required ≥ 0). The shortest stable cable is 51.6 ft at D/W 0.03 and none at D/W 0.1."
         );
     }
@@ -206,10 +206,10 @@ mod tests {
         let message = diagnosis_message(&container(), &lateral_diagnosis());
         assert_eq!(
             message,
-            "infeasible: no allowed wheel reaches the lateral margin 0.01: the best worst-case \
-             margin is 0.004 (wheel 2000 lbf, radius 3.5 ft, 171 rad/s at the tip-speed limit), \
-             at D/W 0.03, cable 60 ft. Allow a heavier wheel, a larger radius or a higher tip \
-             speed, or fly longer cables."
+            "infeasible: no allowed wheel reaches a lateral Hurwitz margin η ≥ 0.01: the best \
+             worst-case lateral Hurwitz margin η any allowed wheel reaches is 0.004 (wheel \
+             2000 lbf, radius 3.5 ft, 171 rad/s at the tip-speed limit), at D/W 0.03, cable 60 ft. \
+             Allow a heavier wheel, a larger radius or a higher tip speed, or fly longer cables."
         );
     }
 }

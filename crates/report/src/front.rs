@@ -438,10 +438,20 @@ mod tests {
         serde_json::from_slice(bytes).unwrap()
     }
 
-    const WORST_CASE_KEYS: [&str; 3] = ["margin", "drag_to_weight", "cable_length"];
+    const MODE_KEYS: [&str; 8] = [
+        "margin",
+        "drag_to_weight",
+        "cable_length",
+        "proof",
+        "damping",
+        "decay_rate",
+        "half_time",
+        "required",
+    ];
+    const KIND_KEYS: [&str; 3] = ["value", "drag_to_weight", "cable_length"];
 
     #[test]
-    fn json_has_exactly_the_formats_keys() {
+    fn json_has_the_documented_keys() {
         let problem = container();
         let solution = optimal(&problem);
         let json = parse(&front_json(&problem, &solution));
@@ -454,9 +464,18 @@ mod tests {
         assert_eq!(json["status"], "optimal");
         assert_eq!(
             keys(&json["solver"]),
-            set(&["seconds", "margin_evaluations"])
+            set(&[
+                "seconds",
+                "margin_evaluations",
+                "proofs",
+                "proof_boxes",
+                "critical_points",
+                "global_optimality",
+                "optimality_gap",
+            ])
         );
         assert_eq!(json["solver"]["margin_evaluations"], 123_456);
+        assert_eq!(json["solver"]["global_optimality"], "proven");
 
         let points = json["points"].as_array().unwrap();
         assert_eq!(points.len(), solution.points.len());
@@ -476,8 +495,25 @@ mod tests {
                     "active",
                 ])
             );
-            assert_eq!(keys(&point["lateral"]), set(&WORST_CASE_KEYS));
-            assert_eq!(keys(&point["longitudinal"]), set(&WORST_CASE_KEYS));
+            for mode in ["lateral", "longitudinal"] {
+                assert_eq!(keys(&point[mode]), set(&MODE_KEYS));
+                assert_eq!(
+                    keys(&point[mode]["proof"]),
+                    set(&["method", "lower_bound", "boxes"])
+                );
+                for kind in ["damping", "decay_rate", "half_time"] {
+                    // Not required, so no proof.
+                    assert_eq!(keys(&point[mode][kind]), set(&KIND_KEYS));
+                }
+            }
+            assert_eq!(
+                point["lateral"]["required"],
+                serde_json::json!({ "hurwitz": 0.01 })
+            );
+            assert_eq!(
+                point["lateral"]["proof"]["method"],
+                "interval-branch-and-bound"
+            );
         }
         assert_eq!(
             points[0]["active"],
@@ -540,6 +576,7 @@ mod tests {
             keys(diagnosis),
             set(&[
                 "mode",
+                "kind",
                 "drag_to_weight",
                 "cable_length",
                 "margin",
@@ -561,6 +598,7 @@ mod tests {
         assert_eq!(
             keys(&diagnosis["best_wheel"]),
             set(&[
+                "shape",
                 "wheel_fraction",
                 "wheel_weight",
                 "radius",
@@ -587,33 +625,43 @@ mod tests {
     }
 
     #[test]
-    fn csv_has_the_exact_header_and_one_row_per_point() {
+    fn csv_starts_with_the_original_columns_and_has_one_row_per_point() {
         let problem = container();
         let solution = optimal(&problem);
         let csv = String::from_utf8(front_csv(&solution)).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(
-            lines[0],
+        assert!(lines[0].starts_with(
             "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,angular_momentum,spin_energy,\
              lateral_margin,lateral_drag_to_weight,lateral_cable_length,longitudinal_margin,\
-             longitudinal_drag_to_weight,longitudinal_cable_length"
-        );
+             longitudinal_drag_to_weight,longitudinal_cable_length,"
+        ));
         assert_eq!(lines.len(), 1 + solution.points.len());
-
         let mut reader = csv::Reader::from_reader(csv.as_bytes());
-        let rows: Vec<Vec<f64>> = reader
-            .records()
-            .map(|record| {
-                record
-                    .unwrap()
-                    .iter()
-                    .map(|field| field.parse().unwrap())
-                    .collect()
-            })
-            .collect();
-        assert_eq!(rows[0][0], solution.points[0].wheel_weight);
-        assert_eq!(rows[0][6], solution.points[0].spin_energy);
-        assert!(rows.iter().all(|row| row.len() == 13));
+        let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+        let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert!(rows.iter().all(|row| row.len() == header.len()));
+        let first = &rows[0];
+        assert_eq!(
+            first[0].parse::<f64>().unwrap(),
+            solution.points[0].wheel_weight
+        );
+        assert_eq!(
+            first[6].parse::<f64>().unwrap(),
+            solution.points[0].spin_energy
+        );
+        assert_eq!(
+            first[column("lateral_damping")].parse::<f64>().unwrap(),
+            0.003
+        );
+        assert_eq!(
+            first[column("lateral_hurwitz_proven")]
+                .parse::<f64>()
+                .unwrap(),
+            0.01
+        );
+        // Not required: an empty cell.
+        assert_eq!(&first[column("lateral_damping_proven")], "");
     }
 
     #[test]
@@ -621,7 +669,7 @@ mod tests {
         let csv = front_csv(&infeasible(lateral_diagnosis()));
         assert_eq!(
             String::from_utf8(csv).unwrap(),
-            format!("{FRONT_CSV_HEADER}\n")
+            format!("{}\n", front_csv_header())
         );
     }
 }

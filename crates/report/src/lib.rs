@@ -2,8 +2,8 @@
 //! front as `front.json`, `front.csv` and `front.svg` (wheel weight `W1`
 //! against spin energy `E = ½ C1 ω1²`), a text table for the terminal, and
 //! the shortest stable cable against `D/W` as `curves.csv` / `curves.svg`
-//! (the seed's Figs. 2–6). The keys and columns are the contract of
-//! FORMATS.md that users' scripts read.
+//! (Figs. 2–6 of the source paper). The keys and columns, listed in
+//! docs/formats.md, are the contract that users' scripts read.
 //!
 //! Every file is rendered in memory first and then written atomically — a
 //! temporary file in the same folder, fsynced, then renamed over the target
@@ -11,7 +11,7 @@
 //! previous reports as they were ([`atomic`]).
 //!
 //! ```
-//! use optimizer::{Solution, Status};
+//! use optimizer::{Info, Optimality, Solution, Status};
 //! use optimizer::problem::Problem;
 //!
 //! let text = include_str!("../../../problems/container-8x8x20.toml");
@@ -19,8 +19,8 @@
 //! let solution = Solution {
 //!     status: Status::Optimal,
 //!     points: Vec::new(),
-//!     margin_evaluations: 0,
-//!     seconds: 0.0,
+//!     optimality: Optimality::Searched,
+//!     info: Info::default(),
 //! };
 //! let json: serde_json::Value =
 //!     serde_json::from_slice(&slungwheel_report::front_json(&problem, &solution)).unwrap();

@@ -183,8 +183,11 @@ mod tests {
             "ω1 [rad/s]",
             "tip [ft/s]",
             "E [ft·lbf]",
-            "lateral margin",
+            "lateral η",
             "at D/W",
+            "lateral ζ",
+            "lateral t½ [s]",
+            "longitudinal η",
             "l [ft]",
             "active",
         ] {
@@ -198,7 +201,8 @@ mod tests {
         assert!(lines[2].ends_with("lateral_margin, max_radius, max_tip_speed"));
         assert_eq!(
             lines.last().unwrap(),
-            &"3 Pareto points · solver 4.25 s · 123456 margin evaluations"
+            &"3 Pareto points · solver 4.25 s · 123456 margin evaluations · 6 proofs over the \
+             continuous envelope · globally optimal to 1e-6 (proven)"
         );
     }
 
@@ -233,12 +237,14 @@ mod tests {
     fn infeasible_table_gives_the_diagnosis() {
         let problem = container();
         let table = front_table(&problem, &infeasible(lateral_diagnosis()));
-        assert!(table.contains("infeasible: no allowed wheel reaches the lateral margin 0.01"));
+        assert!(table.contains("infeasible: no allowed wheel reaches a lateral Hurwitz margin"));
         assert!(
             table
                 .lines()
                 .all(|line| line.chars().count() <= MESSAGE_WIDTH)
         );
-        assert!(table.ends_with("infeasible · solver 0.5 s · 789 margin evaluations\n"));
+        assert!(table.ends_with(
+            "infeasible · solver 0.5 s · 789 margin evaluations · 6 proofs over the continuous envelope\n"
+        ));
     }
 }

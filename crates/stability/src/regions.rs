@@ -41,6 +41,12 @@ pub struct Condition<T> {
     pub value: T,
     /// Whether 0 itself fails.
     pub strict: bool,
+    /// A quantity that is positive wherever the other conditions hold and
+    /// of the same size as `value`'s parts, so that `value / scale` is a
+    /// dimensionless margin that varies little over the envelope (`η − c`
+    /// for the Hurwitz condition). Proofs bound the quotient, which needs
+    /// far fewer boxes than `value` itself when `value` spans decades.
+    pub scale: Option<T>,
 }
 
 impl<T> Condition<T> {
@@ -49,6 +55,7 @@ impl<T> Condition<T> {
         Condition {
             value,
             strict: true,
+            scale: None,
         }
     }
 
@@ -57,6 +64,15 @@ impl<T> Condition<T> {
         Condition {
             value,
             strict: false,
+            scale: None,
+        }
+    }
+
+    /// The same condition, with a scale for proofs.
+    pub fn scaled_by(self, scale: T) -> Self {
+        Condition {
+            scale: Some(scale),
+            ..self
         }
     }
 }
@@ -98,7 +114,7 @@ pub fn hurwitz_conditions<T: Ring>(a: &[T; 5], delta3: T, c: T) -> [Condition<T>
         Condition::positive(a2),
         Condition::positive(a3),
         Condition::positive(a4),
-        Condition::non_negative(delta3 - c * a1 * a2 * a3),
+        Condition::non_negative(delta3 - c * a1 * a2 * a3).scaled_by(a1 * a2 * a3),
     ]
 }
 
@@ -128,53 +144,74 @@ pub fn decay_conditions<T: Ring>(a: &[T; 5], sigma: T) -> [Condition<T>; 6] {
 /// The resultant of `Re p(ρe^{jψ})` and `Im p(ρe^{jψ})/ρ` in `ρ`, with
 /// `cos ψ = −ζ`, divided by `a0 (1 − ζ²)²`: zero exactly when a root lies
 /// on an edge of the damping sector (or a mirrored pair straddles it).
-/// Equal to `Δ3²` at `ζ = 0`. Expanded once by computer algebra and
-/// checked against a Sylvester determinant in the tests.
-pub fn damping_discriminant<T: Ring>(a: &[T; 5], zeta: T) -> T {
+/// Expanded once by computer algebra and checked against a Sylvester
+/// determinant in the tests.
+///
+/// It is a polynomial in `ζ²` whose constant term is `Δ3²`:
+/// `Δ3² + Σ_{k=1..6} (−4ζ²)^k F_k(a)`. For a lightly damped quartic `Δ3`
+/// is small beside the products of coefficients it is made of, and the
+/// discriminant smaller still; written this way, with `Δ3` given in a
+/// factored form (`delta3`), the cancellation is confined to the `F_k`,
+/// whose weight `ζ^2k` keeps it from swamping the result.
+pub fn damping_discriminant<T: Ring>(a: &[T; 5], delta3: T, zeta: T) -> T {
     let [a0, a1, a2, a3, a4] = *a;
     let k = T::from_f64;
-    let z2 = zeta * zeta;
-    let z4 = z2 * z2;
-    let one = k(1.0);
-    // Recurring factors of the coefficients.
-    let t1 = k(2.0) * z2 - one; // 2ζ² − 1
-    let t2 = k(4.0) * z2 - one; // 4ζ² − 1
-    let t3 = k(2.0) * z2 + one; // 2ζ² + 1
-    let t1_2 = t1 * t1;
-    let t2_3 = t2 * t2 * t2;
-    let t23 = t2 * t3;
-    let (a0_2, a1_2) = (a0 * a0, a1 * a1);
-    let (a3_2, a4_2) = (a3 * a3, a4 * a4);
-    let a2_2 = a2 * a2;
-    let a1_3 = a1_2 * a1;
-    let a3_3 = a3_2 * a3;
-
-    let mut d = k(256.0) * z4 * t1_2 * t1_2 * a0_2 * a0 * a4_2 * a4;
-    d = d - k(64.0) * z2 * t1_2 * (k(4.0) * z4 - k(2.0) * z2 + one) * a0_2 * a1 * a3 * a4_2;
-    d = d - k(128.0) * z4 * t1_2 * a0_2 * a2_2 * a4_2;
-    d = d + k(16.0) * z2 * t23 * t1 * a0_2 * a2 * a3_2 * a4;
-    d = d - t2_3 * a0_2 * a3_2 * a3_2;
-    d = d + k(16.0) * z2 * t23 * t1 * a0 * a1_2 * a2 * a4_2;
-    d = d - k(2.0) * (k(8.0) * z4 - k(4.0) * z2 - one) * a0 * a1_2 * a3_2 * a4;
-    d = d - k(16.0) * z2 * (k(4.0) * z4 + k(2.0) * z2 - one) * a0 * a1 * a2_2 * a3 * a4;
-    d = d + k(2.0) * t23 * a0 * a1 * a2 * a3_3;
-    d = d + k(16.0) * z4 * a0 * a2_2 * a2_2 * a4;
-    d = d - k(4.0) * z2 * a0 * a2_2 * a2 * a3_2;
-    d = d - t2_3 * a1_2 * a1_2 * a4_2;
-    d = d + k(2.0) * t23 * a1_3 * a2 * a3 * a4;
-    d = d - k(4.0) * z2 * a1_3 * a3_3;
-    d = d - k(4.0) * z2 * a1_2 * a2_2 * a2 * a4;
-    d + a1_2 * a2_2 * a3_2
+    let (a0_2, a1_2, a2_2, a3_2, a4_2) = (a0 * a0, a1 * a1, a2 * a2, a3 * a3, a4 * a4);
+    let (a0_3, a1_3, a2_3, a3_3, a4_3) = (a0_2 * a0, a1_2 * a1, a2_2 * a2, a3_2 * a3, a4_2 * a4);
+    let (a1_4, a3_4) = (a1_2 * a1_2, a3_2 * a3_2);
+    let f1 = k(16.0) * a0_2 * a1 * a3 * a4_2 - k(4.0) * a0_2 * a2 * a3_2 * a4
+        + k(3.0) * a0_2 * a3_4
+        - k(4.0) * a0 * a1_2 * a2 * a4_2
+        - k(2.0) * a0 * a1_2 * a3_2 * a4
+        - k(4.0) * a0 * a1 * a2_2 * a3 * a4
+        - a0 * a1 * a2 * a3_3
+        + a0 * a2_3 * a3_2
+        + k(3.0) * a1_4 * a4_2
+        - a1_3 * a2 * a3 * a4
+        + a1_3 * a3_3
+        + a1_2 * a2_3 * a4;
+    let f2 = k(16.0) * a0_3 * a4_3 + k(24.0) * a0_2 * a1 * a3 * a4_2
+        - k(8.0) * a0_2 * a2_2 * a4_2
+        - k(4.0) * a0_2 * a2 * a3_2 * a4
+        + k(3.0) * a0_2 * a3_4
+        - k(4.0) * a0 * a1_2 * a2 * a4_2
+        - a0 * a1_2 * a3_2 * a4
+        - k(2.0) * a0 * a1 * a2_2 * a3 * a4
+        + a0 * a1 * a2 * a3_3
+        + a0 * a2_2 * a2_2 * a4
+        + k(3.0) * a1_4 * a4_2
+        + a1_3 * a2 * a3 * a4;
+    let f3 = k(32.0) * a0_3 * a4_3 + k(16.0) * a0_2 * a1 * a3 * a4_2 - k(8.0) * a0_2 * a2_2 * a4_2
+        + a0_2 * a2 * a3_2 * a4
+        + a0_2 * a3_4
+        + a0 * a1_2 * a2 * a4_2
+        + a0 * a1 * a2_2 * a3 * a4
+        + a1_4 * a4_2;
+    let f4 = a0
+        * a4
+        * (k(24.0) * a0_2 * a4_2 + k(6.0) * a0 * a1 * a3 * a4 - k(2.0) * a0 * a2_2 * a4
+            + a0 * a2 * a3_2
+            + a1_2 * a2 * a4);
+    let f5 = a0_2 * a4_2 * (k(8.0) * a0 * a4 + a1 * a3);
+    let f6 = a0_3 * a4_3;
+    // Horner in w = −4ζ².
+    let w = k(-4.0) * zeta * zeta;
+    let tail = ((((f6 * w + f5) * w + f4) * w + f3) * w + f2) * w + f1;
+    delta3 * delta3 + w * tail
 }
 
 /// The conditions on a connected set of quartics that keep every root in
 /// the damping sector of `ζ` throughout, once it holds at one member:
-/// `a0 > 0`, `a4 > 0` and [`damping_discriminant`] `> 0`.
-pub fn damping_conditions<T: Ring>(a: &[T; 5], zeta: T) -> [Condition<T>; 3] {
+/// `a0 > 0`, `a4 > 0` and [`damping_discriminant`] `> 0`, with `Δ3` given
+/// (see [`hurwitz_conditions`] for why).
+pub fn damping_conditions<T: Ring>(a: &[T; 5], delta3: T, zeta: T) -> [Condition<T>; 3] {
+    let [_, a1, a2, a3, _] = *a;
+    let product = a1 * a2 * a3;
     [
         Condition::positive(a[0]),
         Condition::positive(a[4]),
-        Condition::positive(damping_discriminant(a, zeta)),
+        // The discriminant is about Δ3² ≈ (η a1 a2 a3)².
+        Condition::positive(damping_discriminant(a, delta3, zeta)).scaled_by(product * product),
     ]
 }
 
@@ -284,7 +321,7 @@ mod tests {
             a in prop::array::uniform5(0.2f64..3.0),
             zeta in 0.01f64..0.95,
         ) {
-            let d = damping_discriminant(&a, zeta);
+            let d = damping_discriminant(&a, quartic_delta3(&a), zeta);
             let s = sylvester(&a, zeta) / (a[0] * (1.0 - zeta * zeta).powi(2));
             let scale = 1.0 + d.abs().max(s.abs());
             prop_assert!((d - s).abs() <= 1e-9 * scale, "{d} vs {s}");
@@ -304,7 +341,7 @@ mod tests {
             prop_assert_eq!(hurwitz, inside);
             // Inside the sector the discriminant is positive.
             if inside {
-                prop_assert!(damping_discriminant(&a, zeta) > 0.0);
+                prop_assert!(damping_discriminant(&a, quartic_delta3(&a), zeta) > 0.0);
             }
         }
 
@@ -324,12 +361,12 @@ mod tests {
     #[test]
     fn the_discriminant_vanishes_on_the_sector_edge_and_is_delta3_squared_at_zero() {
         let a = quartic([(0.3, 1.7), (0.6, 0.8)]);
-        assert!(damping_discriminant(&a, 0.3).abs() < 1e-12);
-        assert!(damping_discriminant(&a, 0.29) > 0.0);
-        assert!(damping_discriminant(&a, 0.31) < 0.0);
-        assert!((min_damping(&a) - 0.3).abs() < 1e-12);
         let d3 = quartic_delta3(&a);
-        assert!((damping_discriminant(&a, 0.0) - d3 * d3).abs() < 1e-12 * d3 * d3);
+        assert!(damping_discriminant(&a, d3, 0.3).abs() < 1e-12);
+        assert!(damping_discriminant(&a, d3, 0.29) > 0.0);
+        assert!(damping_discriminant(&a, d3, 0.31) < 0.0);
+        assert!((min_damping(&a) - 0.3).abs() < 1e-12);
+        assert!((damping_discriminant(&a, d3, 0.0) - d3 * d3).abs() < 1e-12 * d3 * d3);
     }
 
     #[test]
