@@ -14,11 +14,19 @@ use crate::requirement::{Kind, Requirement};
 /// Scan points per decade of cable length: a margin that crossed twice
 /// within one step (a factor of 10^(1/32) ≈ 7.5 % in length) would be missed.
 const SCAN_PER_DECADE: usize = 32;
-/// Scanned range, as multiples of the box's largest dimension.
-const SCAN_FROM: f64 = 1e-3;
-const SCAN_TO: f64 = 1e6;
+/// Scanned range, as multiples of the box's largest dimension: nine
+/// decades, from `10^SCAN_FROM_DECADE` box lengths.
+const SCAN_FROM_DECADE: i32 = -3;
+const SCAN_DECADES: usize = 9;
+/// Scan steps: a constant, so that no box size can make the count
+/// overflow (a count computed from `to / from` did, for a box of 1e303 ft).
+const SCAN_STEPS: usize = SCAN_PER_DECADE * SCAN_DECADES;
 /// Relative accuracy of each crossing.
 const ROOT_TOLERANCE: f64 = 1e-13;
+/// Halvings of a bracket before Brent takes over: 64 halve any bracket
+/// within one binade far below [`ROOT_TOLERANCE`]; the bound only matters
+/// for brackets whose ends are not finite numbers.
+const MAX_BISECTIONS: usize = 200;
 
 /// The cable lengths at which a mode meets a margin: a union of open
 /// intervals `(lo, hi)`, shortest first. `lo = 0` means "however short",
@@ -98,20 +106,18 @@ pub fn stable_cable_lengths(
 /// The lengths where `excess > 0`, scanned over `[1e-3, 1e6]` times `scale`.
 fn cables_where(excess: &dyn Fn(f64) -> f64, scale: f64) -> StableCables {
     let margin = MarginInLength { excess };
-    let (from, to) = (SCAN_FROM * scale, SCAN_TO * scale);
-    let steps = (SCAN_PER_DECADE as f64 * (to / from).log10()).ceil() as usize;
-    let ratio = (to / from).powf(1.0 / steps as f64);
+    let from = scale * 10f64.powi(SCAN_FROM_DECADE);
+    let length_at = |step: usize| {
+        let decades = SCAN_FROM_DECADE as f64 + step as f64 / SCAN_PER_DECADE as f64;
+        scale * 10f64.powf(decades)
+    };
 
     let mut intervals = Vec::new();
     let mut prev_l = from;
     let mut prev_ok = margin.excess(from) > 0.0;
     let mut open_at = prev_ok.then_some(0.0);
-    for i in 1..=steps {
-        let l = if i == steps {
-            to
-        } else {
-            from * ratio.powi(i as i32)
-        };
+    for i in 1..=SCAN_STEPS {
+        let l = length_at(i);
         let ok = margin.excess(l) > 0.0;
         if ok != prev_ok {
             let crossing = crossing(&margin, prev_l, l);
@@ -134,12 +140,12 @@ fn cables_where(excess: &dyn Fn(f64) -> f64, scale: f64) -> StableCables {
 /// the margin jumps), then Brent.
 fn crossing(margin: &MarginInLength, mut lo: f64, mut hi: f64) -> f64 {
     let lo_ok = margin.excess(lo) > 0.0;
-    loop {
+    for bisection in 0..=MAX_BISECTIONS {
         let (f_lo, f_hi) = (margin.excess(lo), margin.excess(hi));
         if f_lo.is_finite() && f_hi.is_finite() {
             break;
         }
-        if hi - lo <= ROOT_TOLERANCE * hi {
+        if bisection == MAX_BISECTIONS || hi - lo <= ROOT_TOLERANCE * hi {
             return 0.5 * (lo + hi);
         }
         let mid = 0.5 * (lo + hi);
@@ -161,5 +167,46 @@ fn crossing(margin: &MarginInLength, mut lo: f64, mut hi: f64) -> f64 {
     match result {
         Ok(res) => res.state.best_param.unwrap_or(0.5 * (lo + hi)),
         Err(_) => 0.5 * (lo + hi),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn well_formed(cables: &StableCables) -> bool {
+        let ends: Vec<f64> = cables
+            .intervals
+            .iter()
+            .flat_map(|&(lo, hi)| [lo, hi])
+            .collect();
+        ends.iter().all(|end| !end.is_nan()) && ends.windows(2).all(|pair| pair[0] <= pair[1])
+    }
+
+    #[test]
+    fn the_scan_has_a_fixed_number_of_steps() {
+        assert_eq!(SCAN_STEPS, 288);
+        let scanned = SCAN_STEPS as f64 / SCAN_PER_DECADE as f64;
+        assert_eq!(scanned, SCAN_DECADES as f64);
+    }
+
+    /// A box of 1e303 ft made the step count overflow, and the scan ran
+    /// for ever; now it ends, on every mode, even with lengths that are not
+    /// finite numbers (problem files cannot say this; the scan must not
+    /// depend on it).
+    #[test]
+    fn a_box_too_large_for_floating_point_ends_the_scan() {
+        let mut system = SlungLoad::seed_container();
+        let plain = Requirement {
+            kind: Kind::Hurwitz,
+            value: 0.0,
+        };
+        for length in [1e303, f64::MAX, f64::INFINITY, f64::NAN] {
+            system.load.length = length;
+            for mode in [Mode::Lateral, Mode::Longitudinal] {
+                let cables = stable_cable_lengths(&system, &Wheel::none(), mode, 0.05, &plain);
+                assert!(well_formed(&cables), "{length:e} {mode:?}: {cables:?}");
+            }
+        }
     }
 }

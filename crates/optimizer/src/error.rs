@@ -15,7 +15,19 @@ pub enum ProblemError {
         /// What the operating system said.
         source: std::io::Error,
     },
-    /// The text is not valid TOML.
+    /// The file is longer than the limit, which is all that was read.
+    #[error(
+        "cannot read {}: the file is larger than {} MiB ({limit} bytes), the limit for a problem file",
+        path.display(),
+        limit >> 20
+    )]
+    TooLarge {
+        /// The file asked for.
+        path: PathBuf,
+        /// The limit, in bytes.
+        limit: u64,
+    },
+    /// The text is not valid TOML (or not UTF-8).
     #[error("line {line}, column {column}: {message}")]
     Syntax {
         /// 1-based line of the offending character.

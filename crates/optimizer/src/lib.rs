@@ -14,6 +14,7 @@ pub mod margins;
 pub mod problem;
 pub mod proof;
 pub mod requirement;
+pub mod shown;
 pub mod solver;
 pub mod spin;
 

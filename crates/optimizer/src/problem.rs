@@ -10,6 +10,7 @@
 //! line and column), and a value out of range says what is allowed.
 //! An integer is accepted wherever a number is expected (`weight = 10000`).
 
+use std::io::Read;
 use std::path::Path;
 
 use model::{Aero, Load, Mode, SlungLoad, Units, WheelShape};
@@ -17,6 +18,7 @@ use toml::{Table, Value};
 
 use crate::error::ProblemError;
 use crate::requirement::{Kind, ModeRequirements, Requirement};
+use crate::shown::Shown;
 
 /// A closed interval `[lo, hi]` with `lo <= hi`. `lo == hi` is allowed and
 /// fixes the quantity: a single flight condition or cable length, a single
@@ -130,9 +132,21 @@ const FRONT_KEYS: &[&str] = &["points"];
 
 /// Each Pareto point is a full energy minimisation; more than this is a
 /// typo, not a request.
-const MAX_FRONT_POINTS: i64 = 10_000;
+pub const MAX_FRONT_POINTS: usize = 10_000;
 /// A front needs its two ends.
-const MIN_FRONT_POINTS: i64 = 2;
+pub const MIN_FRONT_POINTS: usize = 2;
+
+/// The largest problem file read, in bytes (1 MiB): a problem file is a
+/// few hundred bytes, and reading stops here, so that `/dev/zero` or a
+/// wrong file is refused at once instead of filling the memory.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// The smallest and largest box dimension (and radius of gyration)
+/// accepted, in the file's length unit: far beyond any slung load at
+/// both ends, and small enough that the cable-length scan (up to 10⁶ box
+/// lengths, `cable` module) and the inertias stay well inside the range of
+/// floating-point numbers.
+pub const BOX_DIMENSION_RANGE: [f64; 2] = [1e-3, 1e6];
 
 impl Problem {
     /// Reads and validates a problem file's text.
@@ -152,11 +166,11 @@ impl Problem {
     pub fn from_toml_str(text: &str) -> Result<Problem, ProblemError> {
         let table: Table = text.parse().map_err(|error| syntax_error(text, &error))?;
         let root = Section::new(String::new(), &table, TOP_KEYS)?;
-        let name = root.required("name")?.string()?.to_owned();
+        let name = read_name(&root.required("name")?)?;
         let units = root
             .required("units")?
             .one_of(&[Units::Imperial, Units::Si], Units::name)?;
-        let load = read_load(&root.section("load", LOAD_KEYS)?)?;
+        let load = read_load(&root.section("load", LOAD_KEYS)?, units)?;
         let aero = read_aero(&root.section("aero", AERO_KEYS)?)?;
         let envelope = read_envelope(&root.section("envelope", ENVELOPE_KEYS)?, &load, units)?;
         let wheel = read_wheel(&root.section("wheel", WHEEL_KEYS)?, &load, units)?;
@@ -175,29 +189,110 @@ impl Problem {
         })
     }
 
-    /// Reads and validates a problem file; a read error names the file.
+    /// Reads and validates a problem file; a read error names the file. At
+    /// most [`MAX_FILE_BYTES`] are read: a longer file is refused without
+    /// reading the rest.
     pub fn from_file(path: &Path) -> Result<Problem, ProblemError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ProblemError::Io {
+        let io_error = |source| ProblemError::Io {
             path: path.to_owned(),
             source,
-        })?;
-        Problem::from_toml_str(&text)
+        };
+        let mut bytes = Vec::new();
+        std::fs::File::open(path)
+            .and_then(|file| file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+            .map_err(io_error)?;
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(ProblemError::TooLarge {
+                path: path.to_owned(),
+                limit: MAX_FILE_BYTES,
+            });
+        }
+        Problem::from_toml_str(&utf8(&bytes)?)
     }
 }
 
-fn read_load(load: &Section) -> Result<Load, ProblemError> {
-    Ok(Load {
-        length: load.required("length")?.positive()?,
-        width: load.required("width")?.positive()?,
-        height: load.required("height")?.positive()?,
-        weight: load.required("weight")?.positive()?,
-        gyration: load.optional("gyration").map(read_gyration).transpose()?,
+/// The file's bytes as text; invalid UTF-8 is a syntax error at its place.
+fn utf8(bytes: &[u8]) -> Result<String, ProblemError> {
+    String::from_utf8(bytes.to_vec()).map_err(|error| {
+        let valid = &bytes[..error.utf8_error().valid_up_to()];
+        let text = std::str::from_utf8(valid).expect("valid up to here");
+        let line_start = text.rfind('\n').map_or(0, |newline| newline + 1);
+        ProblemError::Syntax {
+            line: text.matches('\n').count() + 1,
+            column: text[line_start..].chars().count() + 1,
+            message: "invalid UTF-8: a problem file is UTF-8 text".to_owned(),
+        }
     })
 }
 
-fn read_gyration(field: Field) -> Result<[f64; 3], ProblemError> {
+/// Whether `c` is one of Unicode's 66 noncharacters (U+FDD0–U+FDEF and the
+/// last two code points of every plane, U+FFFE and U+FFFF among them),
+/// which XML, and so the SVG reports, does not allow.
+fn is_noncharacter(c: char) -> bool {
+    let code = c as u32;
+    (0xFDD0..=0xFDEF).contains(&code) || code & 0xFFFE == 0xFFFE
+}
+
+/// Whether `c` may not appear in a name: a control character (it would
+/// reach the terminal raw and make the SVG reports ill-formed) or a
+/// noncharacter.
+fn is_forbidden_in_name(c: char) -> bool {
+    c.is_control() || is_noncharacter(c)
+}
+
+fn read_name(field: &Field) -> Result<String, ProblemError> {
+    let name = field.string()?;
+    match name
+        .chars()
+        .enumerate()
+        .find(|(_, c)| is_forbidden_in_name(*c))
+    {
+        Some((position, c)) => Err(field.error(format!(
+            "contains U+{:04X} at character {}; a name may not contain control characters \
+             (tab, newline, escape, …) or Unicode noncharacters (U+FFFE, U+FFFF, …)",
+            c as u32,
+            position + 1
+        ))),
+        None => Ok(name.to_owned()),
+    }
+}
+
+/// User text quoted in a message, with control characters and
+/// noncharacters escaped (`\u{1b}`), so that a message never sends raw
+/// escape sequences to the terminal.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if is_forbidden_in_name(c) {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
+fn read_load(load: &Section, units: Units) -> Result<Load, ProblemError> {
+    let dimension = |key: &str| load.required(key)?.box_dimension(units);
+    Ok(Load {
+        length: dimension("length")?,
+        width: dimension("width")?,
+        height: dimension("height")?,
+        weight: load.required("weight")?.positive()?,
+        gyration: load
+            .optional("gyration")
+            .map(|field| read_gyration(field, units))
+            .transpose()?,
+    })
+}
+
+fn read_gyration(field: Field, units: Units) -> Result<[f64; 3], ProblemError> {
     let [kx, ky, kz] = field.elements("[kx, ky, kz]")?;
-    Ok([kx.positive()?, ky.positive()?, kz.positive()?])
+    Ok([
+        kx.box_dimension(units)?,
+        ky.box_dimension(units)?,
+        kz.box_dimension(units)?,
+    ])
 }
 
 fn read_aero(aero: &Section) -> Result<Aero, ProblemError> {
@@ -237,9 +332,10 @@ fn read_envelope(envelope: &Section, load: &Load, units: Units) -> Result<Envelo
     if cable_length.hi > longest {
         let unit = units.length();
         return Err(cable_field.error(format!(
-            "high end {} {unit} is out of range; expected 0 < low <= high <= {longest} {unit} \
+            "high end {} {unit} is out of range; expected 0 < low <= high <= {} {unit} \
              ({MAX_CABLE_IN_BOX_LENGTHS:e} times the box's largest dimension)",
-            Shown(cable_length.hi)
+            Shown(cable_length.hi),
+            Shown(longest),
         )));
     }
     Ok(Envelope {
@@ -259,9 +355,10 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
     if radius.hi > max_radius {
         let unit = units.length();
         return Err(radius_field.error(format!(
-            "{} {unit} does not fit in the box: at most {max_radius} {unit} \
+            "{} {unit} does not fit in the box: at most {} {unit} \
              (half the smaller of length and height, since the wheel spins about the y axis)",
-            Shown(radius.hi)
+            Shown(radius.hi),
+            Shown(max_radius),
         )));
     }
 
@@ -334,12 +431,15 @@ fn read_front(front: &Section) -> Result<FrontSettings, ProblemError> {
     let points = match front.optional("points") {
         Some(field) => {
             let points = field.integer()?;
-            if !(MIN_FRONT_POINTS..=MAX_FRONT_POINTS).contains(&points) {
-                return Err(field.error(format!(
-                    "{points} is out of range; expected an integer in [{MIN_FRONT_POINTS}, {MAX_FRONT_POINTS}]"
-                )));
+            match usize::try_from(points) {
+                Ok(points) if (MIN_FRONT_POINTS..=MAX_FRONT_POINTS).contains(&points) => points,
+                _ => {
+                    return Err(field.error(format!(
+                        "{points} is out of range; expected an integer in \
+                         [{MIN_FRONT_POINTS}, {MAX_FRONT_POINTS}]"
+                    )));
+                }
             }
-            usize::try_from(points).expect("a point count in range fits in usize")
         }
         None => FrontSettings::default().points,
     };
@@ -361,7 +461,7 @@ fn syntax_error(text: &str, error: &toml::de::Error) -> ProblemError {
     ProblemError::Syntax {
         line: before.matches('\n').count() + 1,
         column: before[line_start..].chars().count() + 1,
-        message: error.message().to_owned(),
+        message: printable(error.message()),
     }
 }
 
@@ -397,7 +497,7 @@ impl<'a> Section<'a> {
     ) -> Result<Self, ProblemError> {
         if let Some(unknown) = table.keys().find(|key| !keys.contains(&key.as_str())) {
             return Err(field_error(
-                child_path(&path, unknown),
+                child_path(&path, &printable(unknown)),
                 format!("unknown key; expected one of {}", keys.join(", ")),
             ));
         }
@@ -479,7 +579,8 @@ impl<'a> Field<'a> {
                     .map(|&option| format!("\"{}\"", name(option)))
                     .collect();
                 self.error(format!(
-                    "unknown value \"{text}\"; expected one of {}",
+                    "unknown value \"{}\"; expected one of {}",
+                    printable(text),
                     names.join(", ")
                 ))
             })
@@ -531,6 +632,21 @@ impl<'a> Field<'a> {
         self.number_where("a number > 0", |x| x > 0.0)
     }
 
+    /// A length of the box, within [`BOX_DIMENSION_RANGE`].
+    fn box_dimension(&self, units: Units) -> Result<f64, ProblemError> {
+        let [lo, hi] = BOX_DIMENSION_RANGE;
+        let unit = units.length();
+        self.number_where(
+            &format!(
+                "a length in [{}, {}] {unit} (a box beyond that is a typo; the limit keeps \
+                 the cable-length scan and the inertias finite)",
+                Shown(lo),
+                Shown(hi)
+            ),
+            |x| (lo..=hi).contains(&x),
+        )
+    }
+
     /// The elements of an array of exactly `N` values; `shape` names them
     /// for the message, e.g. `[low, high]`.
     fn elements<const N: usize>(&self, shape: &str) -> Result<[Field<'a>; N], ProblemError> {
@@ -579,21 +695,6 @@ impl<'a> Field<'a> {
             )));
         }
         Ok(range)
-    }
-}
-
-/// A number as a message shows it: plainly, or with an exponent when it is
-/// huge or tiny, so that `1e300` is not written out in 301 digits.
-struct Shown(f64);
-
-impl std::fmt::Display for Shown {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let magnitude = self.0.abs();
-        if magnitude == 0.0 || (1e-4..1e16).contains(&magnitude) {
-            write!(f, "{}", self.0)
-        } else {
-            write!(f, "{:e}", self.0)
-        }
     }
 }
 

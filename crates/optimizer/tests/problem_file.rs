@@ -604,8 +604,193 @@ fn non_positive_gyration() {
     assert_field_error(
         &text,
         "load.gyration[1]",
-        "0 is out of range; expected a number > 0",
+        "0 is out of range; expected a length in [0.001, 1000000] ft",
     );
+}
+
+/// A box of 1e303 ft made the cable scan loop for ever; every dimension
+/// has a range, stated in the message.
+#[test]
+fn box_dimensions_out_of_range() {
+    for (from, key) in [
+        ("\nlength = 20.0", "\nlength"),
+        ("width = 8.0", "width"),
+        ("height = 8.0", "height"),
+    ] {
+        for value in ["1e303", "1000000.5", "0.000999", "0.0", "-8.0"] {
+            let text = edited(from, &format!("{key} = {value}"));
+            let shown: f64 = value.parse().unwrap();
+            assert_field_error(
+                &text,
+                &format!("load.{}", key.trim()),
+                &format!(
+                    "{} is out of range; expected a length in [0.001, 1000000] ft",
+                    optimizer_shown(shown)
+                ),
+            );
+        }
+    }
+    let text = edited(
+        "# gyration = [3.27, 6.22, 6.22]",
+        "gyration = [3.27, 6.22, 1e303]",
+    );
+    assert_field_error(
+        &text,
+        "load.gyration[2]",
+        "1e303 is out of range; expected a length in [0.001, 1000000] ft",
+    );
+    // The SI example says metres, and the ends of the range are accepted.
+    let text = edit(SI, "\nlength = 6.096", "\nlength = 1e-9");
+    assert_field_error(
+        &text,
+        "load.length",
+        "1e-9 is out of range; expected a length in [0.001, 1000000] m",
+    );
+    let largest = edited(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [60.0, 61.0]",
+    )
+    .replace("width = 8.0", "width = 1000000.0");
+    assert_eq!(parsed(&largest).system.load.width, 1e6);
+}
+
+fn optimizer_shown(x: f64) -> String {
+    slungwheel_optimizer::shown::Shown(x).to_string()
+}
+
+#[test]
+fn names_with_control_characters_or_noncharacters_are_refused() {
+    // TOML escapes, so that the file itself is plain text.
+    for (bad, code, at) in [
+        (r"a\u0000b", "U+0000", 2),
+        (r"\u001b[31mred", "U+001B", 1),
+        (r"bell\u0007", "U+0007", 5),
+        (r"tab\tname", "U+0009", 4),
+        (r"line\nbreak", "U+000A", 5),
+        (r"del\u007f", "U+007F", 4),
+        (r"c1\u0085", "U+0085", 3),
+        (r"x\uFFFE", "U+FFFE", 2),
+        (r"x\uFFFF", "U+FFFF", 2),
+        (r"x\uFDD0", "U+FDD0", 2),
+        (r"x\U0010FFFF", "U+10FFFF", 2),
+    ] {
+        let text = edited(
+            "name = \"8x8x20 ft container, single-point suspension\"",
+            &format!("name = \"{bad}\""),
+        );
+        assert_field_error(
+            &text,
+            "name",
+            &format!(
+                "contains {code} at character {at}; a name may not contain control characters"
+            ),
+        );
+    }
+    // Everything else of Unicode is a fine name, XML's specials included.
+    let text = edited(
+        "name = \"8x8x20 ft container, single-point suspension\"",
+        r#"name = "Ünïcödé <box> & \"quotes\" 'apostrophes' ω1 ½ 𝛚 \u200d \uFFFD""#,
+    );
+    assert_eq!(
+        parsed(&text).name,
+        "Ünïcödé <box> & \"quotes\" 'apostrophes' ω1 ½ 𝛚 \u{200d} \u{fffd}"
+    );
+}
+
+#[test]
+fn messages_quote_user_text_without_raw_control_characters() {
+    let text = edited("cd = 0.8", "cd = 0.8\n\"\\u001b[2J\" = 1");
+    let error = Problem::from_toml_str(&text).unwrap_err().to_string();
+    assert!(!error.contains('\u{1b}'), "{error:?}");
+    assert!(error.starts_with(r"aero.\u{1b}[2J: unknown key"), "{error}");
+
+    let text = edited("shape = \"disk\"", r#"shape = "di\u0007sk""#);
+    let error = Problem::from_toml_str(&text).unwrap_err().to_string();
+    assert!(!error.contains('\u{7}'), "{error:?}");
+    assert!(error.contains(r#"unknown value "di\u{7}sk""#), "{error}");
+}
+
+#[test]
+fn front_points_beyond_any_integer_type_are_refused() {
+    for points in ["-9223372036854775808", "9223372036854775807", "-1", "10001"] {
+        let text = edited("points = 30", &format!("points = {points}"));
+        assert_field_error(
+            &text,
+            "front.points",
+            &format!("{points} is out of range; expected an integer in [2, 10000]"),
+        );
+    }
+}
+
+fn scratch_file(name: &str, bytes: &[u8]) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "slungwheel-problem-file-{}-{name}",
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("problem.toml");
+    std::fs::write(&path, bytes).unwrap();
+    path
+}
+
+#[test]
+fn a_file_over_one_mebibyte_is_refused_naming_the_limit() {
+    // Valid TOML throughout, so that only the size can be the reason.
+    let mut text = IMPERIAL.to_owned();
+    while text.len() <= 1 << 20 {
+        text.push_str("# padding padding padding padding padding padding padding padding\n");
+    }
+    let path = scratch_file("large", text.as_bytes());
+    let error = Problem::from_file(&path).unwrap_err();
+    assert!(
+        matches!(
+            error,
+            ProblemError::TooLarge {
+                limit: 1_048_576,
+                ..
+            }
+        ),
+        "{error:?}"
+    );
+    assert!(
+        error
+            .to_string()
+            .contains("larger than 1 MiB (1048576 bytes)"),
+        "{error}"
+    );
+    // Exactly at the limit is still read.
+    let mut text = IMPERIAL.to_owned();
+    text.push_str(&"#".repeat((1 << 20) - IMPERIAL.len() - 1));
+    text.push('\n');
+    assert_eq!(text.len(), 1 << 20);
+    let path = scratch_file("at-limit", text.as_bytes());
+    assert!(Problem::from_file(&path).is_ok());
+}
+
+#[test]
+fn an_endless_file_is_refused_without_reading_it_all() {
+    let error = Problem::from_file(Path::new("/dev/zero")).unwrap_err();
+    assert!(matches!(error, ProblemError::TooLarge { .. }), "{error:?}");
+}
+
+#[test]
+fn invalid_utf8_is_a_syntax_error_at_its_place() {
+    let mut bytes = IMPERIAL.as_bytes().to_vec();
+    let at = IMPERIAL.find("cd = 0.8").unwrap() + 5;
+    bytes[at] = 0xff;
+    let path = scratch_file("utf8", &bytes);
+    let line = IMPERIAL[..at].matches('\n').count() + 1;
+    match Problem::from_file(&path).unwrap_err() {
+        ProblemError::Syntax {
+            line: l,
+            column,
+            message,
+        } => {
+            assert_eq!((l, column), (line, 6));
+            assert!(message.contains("UTF-8"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
