@@ -290,8 +290,12 @@ mod tests {
     fn computed_rows_match_the_cable_module() {
         let problem = container();
         let row = CurveRow::compute(&problem.system, &Wheel::none(), 0.05);
+        let plain = Requirement {
+            kind: Kind::Hurwitz,
+            value: 0.0,
+        };
         let expected =
-            stable_cable_lengths(&problem.system, &Wheel::none(), Mode::Lateral, 0.05, 0.0);
+            stable_cable_lengths(&problem.system, &Wheel::none(), Mode::Lateral, 0.05, &plain);
         assert_eq!(row.lateral, expected);
         assert_eq!(row.drag_to_weight, 0.05);
     }

@@ -9,6 +9,7 @@ use optimizer::{Diagnosis, FrontPoint, ModeReport, Optimality, Solution, Status}
 use serde::Serialize;
 
 pub use crate::diagnosis::diagnosis_message;
+use crate::run::RunId;
 
 /// The columns of `front.csv`, in order: the design, then for each mode
 /// the worst `η`, `ζ`, `σ` and `t½` with where each occurs, then each
@@ -49,6 +50,9 @@ pub fn front_csv_header() -> String {
 
 #[derive(Serialize)]
 struct FrontFile<'a> {
+    /// The run's identity, the same in all its files.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    run_id: Option<&'a str>,
     problem: &'a str,
     units: &'static str,
     status: &'static str,
@@ -323,6 +327,15 @@ impl DiagnosisRecord {
 /// `front.json`, pretty-printed, numbers with full precision (a non-finite
 /// number, which no valid design has, is written as `null`).
 pub fn front_json(problem: &Problem, solution: &Solution) -> Vec<u8> {
+    render_json(problem, solution, None)
+}
+
+/// [`front_json`] of the run `run_id`, which leads the file as `run_id`.
+pub fn front_json_of_run(problem: &Problem, solution: &Solution, run_id: &RunId) -> Vec<u8> {
+    render_json(problem, solution, Some(run_id))
+}
+
+fn render_json(problem: &Problem, solution: &Solution, run_id: Option<&RunId>) -> Vec<u8> {
     let (status, diagnosis) = match &solution.status {
         Status::Optimal => ("optimal", None),
         Status::Infeasible(diagnosis) => {
@@ -330,6 +343,7 @@ pub fn front_json(problem: &Problem, solution: &Solution) -> Vec<u8> {
         }
     };
     let file = FrontFile {
+        run_id: run_id.map(RunId::as_str),
         problem: &problem.name,
         units: problem.system.units.name(),
         status,
@@ -386,14 +400,25 @@ fn csv_row(point: &FrontPoint) -> Vec<String> {
 /// finite (a mode that does not decay has `t½ = inf`) is written as an
 /// empty cell.
 pub fn front_csv(solution: &Solution) -> Vec<u8> {
+    render_csv(solution, None)
+}
+
+/// [`front_csv`] of the run `run_id`, in a last column `run_id`.
+pub fn front_csv_of_run(solution: &Solution, run_id: &RunId) -> Vec<u8> {
+    render_csv(solution, Some(run_id))
+}
+
+fn render_csv(solution: &Solution, run_id: Option<&RunId>) -> Vec<u8> {
     let mut writer = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::new());
+    let mut header: Vec<String> = front_csv_header().split(',').map(str::to_owned).collect();
+    header.extend(run_id.map(|_| "run_id".to_owned()));
     writer
-        .write_record(front_csv_header().split(','))
+        .write_record(&header)
         .expect("writing into memory cannot fail");
     for point in &solution.points {
-        let row: Vec<String> = csv_row(point)
+        let mut row: Vec<String> = csv_row(point)
             .into_iter()
             .map(|cell| {
                 if cell.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
@@ -403,6 +428,7 @@ pub fn front_csv(solution: &Solution) -> Vec<u8> {
                 }
             })
             .collect();
+        row.extend(run_id.map(|run_id| run_id.as_str().to_owned()));
         writer
             .write_record(&row)
             .expect("writing into memory cannot fail");
@@ -617,11 +643,37 @@ mod tests {
     }
 
     #[test]
+    fn a_runs_json_and_csv_carry_its_id() {
+        let problem = container();
+        let solution = optimal(&problem);
+        let run = RunId::new();
+        let json = front_json_of_run(&problem, &solution, &run);
+        let text = String::from_utf8(json.clone()).unwrap();
+        assert!(
+            text.starts_with(&format!("{{\n  \"run_id\": \"{run}\",\n  \"problem\"")),
+            "{text}"
+        );
+        // The same document as without the id, but for the id.
+        let mut with = parse(&json);
+        with.as_object_mut().unwrap().remove("run_id");
+        assert_eq!(with, parse(&front_json(&problem, &solution)));
+
+        let csv = String::from_utf8(front_csv_of_run(&solution, &run)).unwrap();
+        let plain = String::from_utf8(front_csv(&solution)).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], format!("{},run_id", front_csv_header()));
+        assert_eq!(lines.len(), 1 + solution.points.len());
+        for (line, plain_line) in lines[1..].iter().zip(plain.lines().skip(1)) {
+            assert_eq!(*line, format!("{plain_line},{run}"));
+        }
+    }
+
+    #[test]
     fn infeasible_csv_is_only_the_header() {
         let csv = front_csv(&infeasible(lateral_diagnosis()));
         assert_eq!(
             String::from_utf8(csv).unwrap(),
-            format!("{FRONT_CSV_HEADER}\n")
+            format!("{}\n", front_csv_header())
         );
     }
 }

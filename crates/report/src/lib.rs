@@ -5,10 +5,11 @@
 //! (the seed's Figs. 2–6). The keys and columns are the contract of
 //! FORMATS.md that users' scripts read.
 //!
-//! Every file is rendered in memory first and then written atomically — a
-//! temporary file in the same folder, fsynced, then renamed over the target
-//! — so a reader never sees half a file, and a failed run leaves the
-//! previous reports as they were ([`atomic`]).
+//! Every file is rendered in memory first; then the files of one run go
+//! into the output folder together ([`commit`]): the folder is swapped
+//! whole for one holding the new files, so that a reader sees one run's
+//! files, never a mix, and a failed run leaves the previous reports as
+//! they were. Each file of a run carries its [`run::RunId`].
 //!
 //! ```
 //! use optimizer::{Solution, Status};
@@ -27,38 +28,43 @@
 //! assert_eq!(json["status"], "optimal");
 //! assert_eq!(json["units_of"]["spin_energy"], "ft·lbf");
 //!
+//! let run = slungwheel_report::RunId::new();
 //! let out = tempfile::tempdir().unwrap();
 //! let files = vec![
-//!     (out.path().join("front.json"), slungwheel_report::front_json(&problem, &solution)),
-//!     (out.path().join("front.csv"), slungwheel_report::front_csv(&solution)),
-//!     (out.path().join("front.svg"), slungwheel_report::front_svg(&problem, &solution)?.into_bytes()),
+//!     ("front.json", slungwheel_report::front::front_json_of_run(&problem, &solution, &run)),
+//!     ("front.csv", slungwheel_report::front::front_csv_of_run(&solution, &run)),
+//!     ("front.svg", slungwheel_report::plot::front_svg_of_run(&problem, &solution, &run)?.into_bytes()),
 //! ];
-//! slungwheel_report::write_all_or_nothing(&files)?;
-//! assert!(out.path().join("front.svg").exists());
-//! # Ok::<(), slungwheel_report::ReportError>(())
+//! let committed = slungwheel_report::replace_files(&out.path().join("front"), &files)?;
+//! assert!(committed.paths[2].ends_with("front/front.svg"));
+//! let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&committed.paths[0])?)?;
+//! assert_eq!(json["run_id"], run.as_str());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 #![warn(missing_docs)]
 
 use std::path::PathBuf;
 
-pub mod atomic;
 pub mod check;
+pub mod commit;
 pub mod curves;
 mod diagnosis;
 pub mod front;
 pub mod plot;
+pub mod run;
 pub mod table;
 mod text;
 
 #[cfg(test)]
 mod fixtures;
 
-pub use atomic::{write_all_or_nothing, write_atomically};
 pub use check::{check_json, check_text};
+pub use commit::replace_files;
 pub use curves::{CurveRow, curves_csv, curves_svg};
 pub use front::{diagnosis_message, front_csv, front_json};
 pub use plot::front_svg;
-pub use table::front_table;
+pub use run::RunId;
+pub use table::{front_table, unmet_requirements};
 
 /// Why a report could not be written.
 #[derive(Debug, thiserror::Error)]

@@ -15,6 +15,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::ReportError;
 use crate::diagnosis::diagnosis_message;
+use crate::run::{RunId, stamp_svg};
 use crate::text::{significant, wheel_geometry, wrap};
 
 /// Width and height of every figure, in pixels.
@@ -32,6 +33,15 @@ const MESSAGE_WIDTH: usize = 90;
 
 /// The figure area the plots draw on.
 pub(crate) type Figure<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// [`front_svg`] of the run `run_id`, which its `<metadata>` names.
+pub fn front_svg_of_run(
+    problem: &Problem,
+    solution: &Solution,
+    run_id: &RunId,
+) -> Result<String, ReportError> {
+    Ok(stamp_svg(&front_svg(problem, solution)?, run_id))
+}
 
 /// `front.svg` as text.
 pub fn front_svg(problem: &Problem, solution: &Solution) -> Result<String, ReportError> {
@@ -107,7 +117,10 @@ pub(crate) fn padded(lo: f64, hi: f64) -> Range<f64> {
 /// at the other digits; plotters' own log ticks repeat labels.
 pub(crate) fn log_axis(range: Range<f64>) -> WithKeyPoints<LogCoord<f64>> {
     let digit_multiples = |digits: &[f64]| -> Vec<f64> {
-        let (lowest, highest) = (range.start.log10().floor(), range.end.log10().ceil());
+        // Clamped to the powers of ten an f64 has, so that an infinite end
+        // cannot make the loop run over every i32.
+        let power = |x: f64| x.log10().clamp(-324.0, 309.0);
+        let (lowest, highest) = (power(range.start).floor(), power(range.end).ceil());
         (lowest as i32..=highest as i32)
             .flat_map(|power| digits.iter().map(move |digit| digit * 10f64.powi(power)))
             .filter(|tick| range.contains(tick))
@@ -330,6 +343,59 @@ mod tests {
             EnergyAxis::Linear(_)
         ));
         front_svg(&problem, &solution).unwrap();
+    }
+
+    #[test]
+    fn a_runs_svg_names_it_in_its_metadata() {
+        let problem = container();
+        let run = RunId::new();
+        let svg = front_svg_of_run(&problem, &optimal(&problem), &run).unwrap();
+        let document = roxmltree::Document::parse(&svg).unwrap();
+        let metadata = document
+            .root_element()
+            .first_element_child()
+            .expect("a first element");
+        assert_eq!(metadata.tag_name().name(), "metadata");
+        assert_eq!(metadata.attribute("data-run-id"), Some(run.as_str()));
+    }
+
+    /// Names are free text but for control characters (refused when the
+    /// file is read): whatever XML gives a meaning to is escaped.
+    #[test]
+    fn every_figure_is_well_formed_xml_whatever_the_name() {
+        let mut problem = container();
+        for name in [
+            "<script>alert('x')</script>",
+            "a & b \"quoted\" 'single' ]]> <!-- -->",
+            "ω1 ½ 𝛚 \u{200d} \u{fffd} &amp; &#27;",
+        ] {
+            problem.name = name.to_owned();
+            let rows: Vec<crate::CurveRow> = [0.03, 0.1]
+                .iter()
+                .map(|&d| crate::CurveRow::compute(&problem.system, &model::Wheel::none(), d))
+                .collect();
+            for svg in [
+                front_svg(&problem, &optimal(&problem)).unwrap(),
+                front_svg(&problem, &infeasible(longitudinal_diagnosis())).unwrap(),
+                crate::curves_svg(&problem, &rows, None, Some(name)).unwrap(),
+            ] {
+                let document = roxmltree::Document::parse(&svg)
+                    .unwrap_or_else(|error| panic!("{name}: {error}\n{svg}"));
+                let texts: String = document
+                    .descendants()
+                    .filter_map(|node| node.text())
+                    .collect();
+                assert!(texts.contains(name), "{name} not in the figure's text");
+            }
+        }
+    }
+
+    #[test]
+    fn log_axes_of_extreme_ranges_stay_small() {
+        for range in [1e-300..f64::MAX, 0.0..f64::INFINITY, 1.0..1e308] {
+            let axis = log_axis(range.clone());
+            assert!(axis.bold_points().len() + axis.light_points().len() <= 9 * 700);
+        }
     }
 
     #[test]

@@ -1,11 +1,12 @@
 //! The front as a fixed-width text table for the terminal, with units in
 //! the header, and a one-line summary of the solve.
 
+use model::Mode;
 use optimizer::problem::Problem;
 use optimizer::{FrontPoint, Optimality, Solution, Status};
 
 use crate::diagnosis::diagnosis_message;
-use crate::text::{significant, wrap};
+use crate::text::{prose, significant, wrap};
 
 /// Significant digits in the table: enough to tell neighbouring points
 /// apart; the files keep full precision.
@@ -62,8 +63,13 @@ pub fn front_table(problem: &Problem, solution: &Solution) -> String {
     match &solution.status {
         Status::Optimal => {
             out.push_str(&points_table(problem, &solution.points));
+            let unmet = unmet_requirements(problem, solution);
+            for line in &unmet {
+                out.push_str(&format!("warning: {line}\n"));
+            }
             if let [only] = solution.points.as_slice()
                 && only.spin_energy == 0.0
+                && unmet.is_empty()
             {
                 let note = format!(
                     "No spin is needed: the box meets both margins everywhere in the envelope \
@@ -88,6 +94,44 @@ pub fn front_table(problem: &Problem, solution: &Solution) -> String {
     out.push_str(&summary(solution));
     out.push('\n');
     out
+}
+
+/// The front points whose certified worst-case margins do not meet the
+/// problem's requirements, one sentence each (none for a sound front). A
+/// margin of −∞ or NaN never meets one: such a point is not a design, and
+/// the front that holds it must not read as a success.
+pub fn unmet_requirements(problem: &Problem, solution: &Solution) -> Vec<String> {
+    let mut unmet = Vec::new();
+    for (k, point) in solution.points.iter().enumerate() {
+        for mode in Mode::ALL {
+            let report = point.mode(mode);
+            for check in &report.checks {
+                let required = check.requirement;
+                let worst = report.worst(required.kind);
+                if check.met() && required.met_by(worst.value) {
+                    continue;
+                }
+                let bound = if required.kind.larger_is_better() {
+                    "≥"
+                } else {
+                    "≤"
+                };
+                unmet.push(format!(
+                    "point {} (W1 {} {}) does not meet the {} {} requirement: its worst case \
+                     is {} (required {bound} {}){}",
+                    k + 1,
+                    significant(point.wheel_weight, 4),
+                    problem.system.units.force(),
+                    mode.name(),
+                    required.kind.name(),
+                    prose(worst.value),
+                    prose(required.value),
+                    if check.met() { "" } else { ", and it is not proven" },
+                ));
+            }
+        }
+    }
+    unmet
 }
 
 fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
@@ -227,6 +271,49 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_point_with_an_infinite_or_nan_margin_is_flagged_not_certified() {
+        let problem = container();
+        let mut solution = optimal(&problem);
+        assert!(unmet_requirements(&problem, &solution).is_empty());
+        solution.points[0].lateral.eta.value = f64::NEG_INFINITY;
+        solution.points[2].longitudinal.eta.value = f64::NAN;
+        let unmet = unmet_requirements(&problem, &solution);
+        assert_eq!(
+            unmet,
+            [
+                "point 1 (W1 100 lbf) does not meet the lateral hurwitz requirement: its worst \
+                 case is \u{2212}∞ (required ≥ 0.01)",
+                "point 3 (W1 2000 lbf) does not meet the longitudinal hurwitz requirement: its \
+                 worst case is NaN (required ≥ 0)",
+            ]
+        );
+        let table = front_table(&problem, &solution);
+        for line in &unmet {
+            assert!(table.contains(&format!("warning: {line}\n")), "{table}");
+        }
+    }
+
+    #[test]
+    fn no_spin_is_needed_only_when_the_design_meets_the_margins() {
+        // The container with cn_beta = 0 once came back as one design at
+        // rest with a lateral margin of −∞, and the table said that the
+        // box meets both margins.
+        let problem = container();
+        let mut solution = optimal(&problem);
+        solution.points = vec![crate::fixtures::front_point(
+            &problem,
+            0.002,
+            0.0,
+            Vec::new(),
+        )];
+        assert!(front_table(&problem, &solution).contains("No spin is needed"));
+        solution.points[0].lateral.eta.value = f64::NEG_INFINITY;
+        let table = front_table(&problem, &solution);
+        assert!(!table.contains("No spin is needed"), "{table}");
+        assert!(table.contains("warning: point 1"), "{table}");
     }
 
     #[test]
