@@ -76,7 +76,7 @@ pub struct SolveArgs {
     /// Pareto points to report, overriding the file's front.points (2–10000).
     #[arg(long, value_name = "N")]
     pub points: Option<usize>,
-    /// Worker threads [default: all cores].
+    /// Worker threads, at most 4 × the available cores [default: all cores].
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// No progress bar and no table; errors and the diagnosis still print.
@@ -105,7 +105,7 @@ pub struct CurvesArgs {
     /// A wheel to compare with the box alone (all three or none).
     #[command(flatten)]
     pub wheel: WheelArgs,
-    /// Drag-to-weight ratios, evenly spaced over the file's envelope.drag_to_weight (≥ 2).
+    /// Drag-to-weight ratios, evenly spaced over the file's envelope.drag_to_weight (2–10000).
     #[arg(long, value_name = "N", default_value_t = 15)]
     pub points: usize,
     /// Folder for curves.csv and curves.svg [default: out/<problem file stem>].

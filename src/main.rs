@@ -16,7 +16,7 @@ fn main() -> ExitCode {
     match commands::run(args) {
         Ok(outcome) => outcome.exit_code(),
         Err(err) => {
-            eprintln!("error: {}", error_chain(&err));
+            commands::say(&format!("error: {}", error_chain(&err)));
             ExitCode::from(2)
         }
     }

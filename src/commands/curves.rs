@@ -1,12 +1,17 @@
 //! `curves`: the shortest stable cable against D/W.
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use model::Wheel;
 use optimizer::problem::Problem;
+use optimizer::shown::Shown;
 use report::curves::CurveRow;
 
-use super::{Outcome, emit, load, optional_wheel, out_dir, write_outputs};
+use super::{Outcome, emit, load, optional_wheel, out_dir, points_in_range, say, write_outputs};
 use crate::cli::CurvesArgs;
+
+/// The most D/W points `--points` may ask for: each costs a scan of
+/// cable lengths for both modes and a CSV line; more is a typo.
+pub const MAX_CURVE_POINTS: usize = 10_000;
 
 fn curve_rows(problem: &Problem, wheel: &Wheel, deltas: &[f64]) -> Vec<CurveRow> {
     deltas
@@ -18,19 +23,15 @@ fn curve_rows(problem: &Problem, wheel: &Wheel, deltas: &[f64]) -> Vec<CurveRow>
 pub fn run(args: CurvesArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
-    if args.points < 2 {
-        bail!(
-            "--points: {} is out of range; expected at least 2",
-            args.points
-        );
-    }
+    let n = points_in_range(args.points, 2, MAX_CURVE_POINTS)?;
     let range = &problem.envelope.drag_to_weight;
-    let n = args.points;
     // Rounded to 12 significant digits so that the CSV says 0.035, not
-    // 0.034999999999999996.
+    // 0.034999999999999996; through text, which has no scale factor to
+    // overflow at tiny or huge numbers.
     let round = |x: f64| {
-        let scale = 10f64.powi(11 - x.abs().log10().floor() as i32);
-        (x * scale).round() / scale
+        format!("{x:.11e}")
+            .parse::<f64>()
+            .expect("a formatted number reads back")
     };
     let deltas: Vec<f64> = (0..n)
         .map(|i| {
@@ -46,22 +47,24 @@ pub fn run(args: CurvesArgs) -> Result<Outcome> {
     let label = wheel.map(|w| {
         format!(
             "wheel W1/W {}, r {} {}, {} rad/s",
-            w.fraction,
-            w.radius,
+            Shown(w.fraction),
+            Shown(w.radius),
             problem.system.units.length(),
-            w.spin
+            Shown(w.spin)
         )
     });
     let shown = with_wheel.as_ref().unwrap_or(&bare);
     let csv = report::curves::curves_csv(shown);
     let svg = report::curves::curves_svg(&problem, &bare, with_wheel.as_deref(), label.as_deref())?;
+    // Standard output first: if it cannot be written, the run fails with
+    // the earlier files untouched.
     emit(&String::from_utf8_lossy(&csv))?;
     let dir = out_dir(&args.out, &args.problem);
     for path in write_outputs(
         &dir,
         vec![("curves.csv", csv), ("curves.svg", svg.into_bytes())],
     )? {
-        eprintln!("wrote {}", path.display());
+        say(&format!("wrote {}", path.display()));
     }
     Ok(Outcome::Success)
 }

@@ -20,11 +20,22 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 use model::Wheel;
 use optimizer::problem::Problem;
+use optimizer::shown::Shown;
 
 use crate::cli::{Cli, Command, RequiredWheelArgs, WheelArgs};
 
-/// Writes to standard output; a reader that went away (`| head`) is not
-/// an error.
+/// Writes a status line (`wrote …`, a note, an error) to standard error.
+/// Never fails and never panics: with stderr closed or full (`2>/dev/full`)
+/// the line is lost, but the exit code still says how the run went.
+pub(crate) fn say(line: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
+}
+
+/// Writes data (a table, CSV, JSON) to standard output; a reader that
+/// went away (`| head`) is not an error, any other failure is, and
+/// commands write their data before their files, so that the failure
+/// leaves the files as they were.
 pub(crate) fn emit(text: &str) -> Result<()> {
     use std::io::Write as _;
     let mut stdout = std::io::stdout().lock();
@@ -73,22 +84,52 @@ pub(crate) fn load(path: &Path) -> Result<Problem> {
 /// `out/<problem file stem>` unless `--out` says otherwise.
 pub(crate) fn out_dir(out: &Option<PathBuf>, problem: &Path) -> PathBuf {
     out.clone().unwrap_or_else(|| {
-        let stem = problem
-            .file_stem()
-            .map_or_else(|| "problem".into(), |s| s.to_os_string());
-        Path::new("out").join(stem)
+        let stem = problem.file_stem().map(|stem| stem.to_string_lossy());
+        Path::new("out").join(folder_name(stem.as_deref().unwrap_or("")))
     })
 }
 
-/// Writes rendered files into `dir`, all or none.
-pub(crate) fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let files: Vec<(PathBuf, Vec<u8>)> = files
-        .into_iter()
-        .map(|(name, bytes)| (dir.join(name), bytes))
+/// A file stem made safe as one folder name under `out/`: only
+/// `A–Z a–z 0–9 . _ -` are kept (anything else becomes `_`), and a name
+/// that is empty, `.`, `..` or hidden (a leading dot, as from `...toml`)
+/// cannot leave `out/` or hide: it becomes `problem` (or gets that prefix).
+pub(crate) fn folder_name(stem: &str) -> String {
+    let safe: String = stem
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
-    report::atomic::write_all_or_nothing(&files)?;
-    Ok(files.into_iter().map(|(path, _)| path).collect())
+    if safe.chars().all(|c| c == '.') {
+        "problem".to_owned()
+    } else if safe.starts_with('.') {
+        format!("problem{safe}")
+    } else {
+        safe
+    }
+}
+
+/// Replaces the rendered files in `dir` together (see `report::commit`)
+/// and returns their paths; notes about leftovers go to standard error.
+pub(crate) fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<Vec<PathBuf>> {
+    let committed = report::replace_files(dir, &files)?;
+    for note in &committed.notes {
+        say(&format!("note: {note}"));
+    }
+    Ok(committed.paths)
+}
+
+/// `--points N` checked against `[lo, hi]`, naming the limit.
+pub(crate) fn points_in_range(points: usize, lo: usize, hi: usize) -> Result<usize> {
+    if (lo..=hi).contains(&points) {
+        Ok(points)
+    } else {
+        bail!("--points: {points} is out of range; expected an integer in [{lo}, {hi}]")
+    }
 }
 
 /// A wheel from the command line, checked against the problem's box.
@@ -100,20 +141,31 @@ pub(crate) fn wheel_from(
 ) -> Result<Wheel> {
     let unit = problem.system.units.length();
     if !(fraction.is_finite() && (0.0..1.0).contains(&fraction)) {
-        bail!("--fraction: {fraction} is out of range; expected a weight fraction W1/W in [0, 1)");
+        bail!(
+            "--fraction: {} is out of range; expected a weight fraction W1/W in [0, 1)",
+            Shown(fraction)
+        );
     }
     let max_radius = problem.system.load.max_wheel_radius();
     if !(radius.is_finite() && radius > 0.0) {
-        bail!("--radius: {radius} is out of range; expected a radius > 0 {unit}");
+        bail!(
+            "--radius: {} is out of range; expected a radius > 0 {unit}",
+            Shown(radius)
+        );
     }
     if radius > max_radius {
         bail!(
-            "--radius: {radius} {unit} does not fit in the box: at most {max_radius} {unit} \
-             (half the smaller of length and height, since the wheel spins about the y axis)"
+            "--radius: {} {unit} does not fit in the box: at most {} {unit} \
+             (half the smaller of length and height, since the wheel spins about the y axis)",
+            Shown(radius),
+            Shown(max_radius)
         );
     }
     if !(spin.is_finite() && spin >= 0.0) {
-        bail!("--spin: {spin} is out of range; expected a spin rate >= 0 rad/s");
+        bail!(
+            "--spin: {} is out of range; expected a spin rate >= 0 rad/s",
+            Shown(spin)
+        );
     }
     Ok(Wheel {
         shape: problem.wheel.shape,
@@ -132,4 +184,40 @@ pub(crate) fn optional_wheel(problem: &Problem, args: &WheelArgs) -> Result<Opti
 
 pub(crate) fn required_wheel(problem: &Problem, args: &RequiredWheelArgs) -> Result<Wheel> {
     wheel_from(problem, args.fraction, args.radius, args.spin)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folder_names_stay_inside_out() {
+        for (stem, folder) in [
+            ("container-8x8x20", "container-8x8x20"),
+            ("v1.2_final", "v1.2_final"),
+            ("", "problem"),
+            (".", "problem"),
+            ("..", "problem"),
+            ("...", "problem"),
+            (".hidden", "problem.hidden"),
+            ("a/b", "a_b"),
+            ("a\\b", "a_b"),
+            ("caf\u{e9} \u{1b}[31m", "caf____31m"),
+            ("\u{0}", "_"),
+        ] {
+            assert_eq!(folder_name(stem), folder, "{stem:?}");
+        }
+    }
+
+    #[test]
+    fn the_default_folder_is_one_level_under_out() {
+        for file in ["...toml", "..toml", ".toml", "a/..toml", "/tmp/x/...toml"] {
+            let dir = out_dir(&None, Path::new(file));
+            let parts: Vec<_> = dir.components().collect();
+            assert_eq!(parts.len(), 2, "{file} -> {}", dir.display());
+            assert_eq!(parts[0].as_os_str(), "out");
+            let name = parts[1].as_os_str().to_str().unwrap();
+            assert!(!name.starts_with('.'), "{file} -> {name}");
+        }
+    }
 }

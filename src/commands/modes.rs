@@ -2,6 +2,7 @@
 
 use anyhow::{Result, bail};
 use model::{Mode, Wheel};
+use optimizer::shown::{Rounded, Shown};
 
 use super::{Outcome, emit, load, optional_wheel};
 use crate::cli::ModesArgs;
@@ -11,21 +12,29 @@ pub fn run(args: ModesArgs) -> Result<Outcome> {
     let wheel = optional_wheel(&problem, &args.wheel)?.unwrap_or_else(Wheel::none);
     let (delta, cable) = (args.drag_to_weight, args.cable);
     if !(delta.is_finite() && delta > 0.0) {
-        bail!("--drag-to-weight: {delta} is out of range; expected D/W > 0");
+        bail!(
+            "--drag-to-weight: {} is out of range; expected D/W > 0",
+            Shown(delta)
+        );
     }
     let unit = problem.system.units.length();
     if !(cable.is_finite() && cable > 0.0) {
-        bail!("--cable: {cable} is out of range; expected a cable length > 0 {unit}");
+        bail!(
+            "--cable: {} is out of range; expected a cable length > 0 {unit}",
+            Shown(cable)
+        );
     }
     let flight = problem.system.flight(delta);
     let mut out = String::new();
     let mass = problem.system.mass(&wheel);
     push_line!(
         out,
-        "flight: D/W {delta}, cable {cable} {unit}, speed U0 {:.4} {}, dynamic pressure {:.4} {}/{}²",
-        flight.u0,
+        "flight: D/W {}, cable {} {unit}, speed U0 {} {}, dynamic pressure {} {}/{}²",
+        Shown(delta),
+        Shown(cable),
+        Rounded(flight.u0, 4),
         problem.system.units.speed(),
-        flight.dynamic_pressure,
+        Rounded(flight.dynamic_pressure, 4),
         problem.system.units.force(),
         unit
     );
@@ -51,13 +60,17 @@ pub fn run(args: ModesArgs) -> Result<Outcome> {
                 "  hurwitz margin η = {} ({verdict}: {failure})",
                 margin.eta
             ),
-            None => push_line!(out, "  hurwitz margin η = {:.6} ({verdict})", margin.eta),
+            None => push_line!(
+                out,
+                "  hurwitz margin η = {} ({verdict})",
+                Rounded(margin.eta, 6)
+            ),
         }
         push_line!(
             out,
-            "  decay rate σ = {:.6} 1/s, least damping ζ = {:.6}",
-            stability::margin::decay_rate(&a),
-            stability::margin::min_damping(&a)
+            "  decay rate σ = {} 1/s, least damping ζ = {}",
+            Rounded(stability::margin::decay_rate(&a), 6),
+            Rounded(stability::margin::min_damping(&a), 6)
         );
         push_line!(
             out,
@@ -68,15 +81,23 @@ pub fn run(args: ModesArgs) -> Result<Outcome> {
             "period [s]"
         );
         for root in stability::roots::try_roots(&a)? {
-            let value = format!("{:+.6} {:+.6}i", root.value.re, root.value.im);
+            let signed = |x: f64| {
+                let text = Rounded(x, 6).to_string();
+                if text.starts_with('-') {
+                    text
+                } else {
+                    format!("+{text}")
+                }
+            };
+            let value = format!("{} {}i", signed(root.value.re), signed(root.value.im));
             let period = root
                 .period
-                .map_or_else(|| "—".to_string(), |p| format!("{p:.4}"));
+                .map_or_else(|| "—".to_string(), |p| Rounded(p, 4).to_string());
             push_line!(
                 out,
-                "  {value:>26}  {:>9.5}  {:>12.6}  {period:>10}",
-                root.damping_ratio,
-                root.natural_frequency
+                "  {value:>26}  {:>9}  {:>12}  {period:>10}",
+                Rounded(root.damping_ratio, 5),
+                Rounded(root.natural_frequency, 6)
             );
         }
     }

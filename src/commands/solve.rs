@@ -1,24 +1,38 @@
 //! `solve`: the Pareto front, written as front.json, front.csv and front.svg.
 
 use anyhow::{Context, Result, bail};
+use optimizer::problem::{MAX_FRONT_POINTS, MIN_FRONT_POINTS};
 use optimizer::{SolveSettings, Status};
+use report::RunId;
 
 use super::progress::Progress;
-use super::{Outcome, emit, load, out_dir, write_outputs};
+use super::{Outcome, emit, load, out_dir, points_in_range, say, write_outputs};
 use crate::cli::SolveArgs;
+
+/// Worker threads allowed per available core: more only adds start-up
+/// time and contention (2000 threads took 20 s to start).
+pub const THREADS_PER_CORE: usize = 4;
+
+/// The most worker threads `--threads` may ask for on this machine.
+pub fn max_threads() -> usize {
+    THREADS_PER_CORE * std::thread::available_parallelism().map_or(1, usize::from)
+}
 
 pub fn run(args: SolveArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let mut settings = SolveSettings::for_problem(&problem);
     if let Some(points) = args.points {
-        if !(2..=10_000).contains(&points) {
-            bail!("--points: {points} is out of range; expected an integer in [2, 10000]");
-        }
-        settings.points = points;
+        settings.points = points_in_range(points, MIN_FRONT_POINTS, MAX_FRONT_POINTS)?;
     }
     if let Some(threads) = args.threads {
-        if threads == 0 {
-            bail!("--threads: 0 is out of range; expected at least 1");
+        let most = max_threads();
+        if !(1..=most).contains(&threads) {
+            let cores = most / THREADS_PER_CORE;
+            bail!(
+                "--threads: {threads} is out of range; expected an integer in [1, {most}] \
+                 ({THREADS_PER_CORE} × the {cores} available {})",
+                if cores == 1 { "core" } else { "cores" }
+            );
         }
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -32,36 +46,47 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
     })?;
     progress.finish();
 
+    let run = RunId::new();
     let files = vec![
-        ("front.json", report::front::front_json(&problem, &solution)),
-        ("front.csv", report::front::front_csv(&solution)),
+        (
+            "front.json",
+            report::front::front_json_of_run(&problem, &solution, &run),
+        ),
+        ("front.csv", report::front::front_csv_of_run(&solution, &run)),
         (
             "front.svg",
-            report::plot::front_svg(&problem, &solution)?.into_bytes(),
+            report::plot::front_svg_of_run(&problem, &solution, &run)?.into_bytes(),
         ),
     ];
-    let written = write_outputs(&dir, files)?;
-    match &solution.status {
+    // Standard output first: if it cannot be written, the run fails with
+    // the earlier files untouched.
+    let outcome = match &solution.status {
         Status::Optimal => {
+            let unmet = report::unmet_requirements(&problem, &solution);
             if !args.quiet {
-                let mut text = report::table::front_table(&problem, &solution);
-                for path in &written {
-                    push_line!(text, "wrote {}", path.display());
+                emit(&report::table::front_table(&problem, &solution))?;
+            } else {
+                for line in &unmet {
+                    say(&format!("warning: {line}"));
                 }
-                emit(&text)?;
             }
-            Ok(Outcome::Success)
+            // A point that misses a requirement is not a certified design.
+            if unmet.is_empty() {
+                Outcome::Success
+            } else {
+                Outcome::Negative
+            }
         }
         Status::Infeasible(diagnosis) => {
-            let mut text = report::front::diagnosis_message(&problem, diagnosis);
-            text.push('\n');
-            if !args.quiet {
-                for path in &written {
-                    push_line!(text, "wrote {}", path.display());
-                }
-            }
-            emit(&text)?;
-            Ok(Outcome::Negative)
+            emit(&(report::front::diagnosis_message(&problem, diagnosis) + "\n"))?;
+            Outcome::Negative
+        }
+    };
+    let written = write_outputs(&dir, files)?;
+    if !args.quiet {
+        for path in &written {
+            say(&format!("wrote {}", path.display()));
         }
     }
+    Ok(outcome)
 }

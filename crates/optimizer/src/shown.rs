@@ -42,15 +42,17 @@ impl fmt::Display for Shown {
 }
 
 /// A computed number with a fixed count of decimals (`Rounded(x, 6)` reads
-/// like `{:.6}`), or as many decimals of the mantissa when an exponent is
-/// needed. Width and alignment flags apply to the whole text.
+/// like `{:.6}`; a tiny number is then short, `0.000000`), or as many
+/// decimals of the mantissa when it is too large to write out (from
+/// [`PLAIN_RANGE`]'s upper end). Width and alignment flags apply to the
+/// whole text.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rounded(pub f64, pub usize);
 
 impl fmt::Display for Rounded {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let Rounded(x, decimals) = *self;
-        let text = if plain(x) || !x.is_finite() {
+        let text = if x.abs() < PLAIN_RANGE.end || !x.is_finite() {
             format!("{x:.decimals$}")
         } else {
             format!("{x:.decimals$e}")
@@ -91,6 +93,9 @@ mod tests {
         assert_eq!(Shown(f64::NEG_INFINITY).to_string(), "-inf");
         assert_eq!(Shown(f64::NAN).to_string(), "NaN");
         assert_eq!(Rounded(0.004029, 6).to_string(), "0.004029");
+        assert_eq!(Rounded(-4.4e-16, 6).to_string(), "-0.000000");
+        assert_eq!(Rounded(5e-324, 2).to_string(), "0.00");
+        assert_eq!(Rounded(1e16, 1).to_string(), "1.0e16");
         assert_eq!(Rounded(f64::NEG_INFINITY, 6).to_string(), "-inf");
         assert_eq!(format!("{:<6}|", Shown(1.5)), "1.5   |");
     }
