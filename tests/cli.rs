@@ -90,11 +90,13 @@ fn solve_writes_a_front_that_reads_back_the_same_from_json_and_csv() {
         header.join(","),
         "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,angular_momentum,spin_energy,\
          lateral_margin,lateral_drag_to_weight,lateral_cable_length,longitudinal_margin,\
-         longitudinal_drag_to_weight,longitudinal_cable_length"
+         longitudinal_drag_to_weight,longitudinal_cable_length,run_id"
     );
     let rows: Vec<csv::StringRecord> = csv.records().map(Result::unwrap).collect();
     assert_eq!(rows.len(), points.len());
+    let run_id = doc["run_id"].as_str().expect("a run id");
     for (row, p) in rows.iter().zip(points) {
+        assert_eq!(&row[13], run_id);
         let num = |k: usize| row[k].parse::<f64>().unwrap();
         let same = |a: f64, b: &serde_json::Value| {
             (a - b.as_f64().unwrap()).abs() <= 1e-12 * a.abs().max(1.0)
@@ -127,6 +129,7 @@ fn solve_writes_a_front_that_reads_back_the_same_from_json_and_csv() {
     let svg = std::fs::read_to_string(dir.join("front.svg")).unwrap();
     assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
     assert!(svg.contains("lbf"));
+    assert!(svg.contains(&format!("<metadata data-run-id=\"{run_id}\">")));
     // No temporary left behind.
     let names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()

@@ -1,9 +1,10 @@
 //! A failed run never destroys an earlier result: after a solve has written
 //! its front into a folder, a solve that fails — on a bad problem file, or
-//! because writing fails (injected with `SLUNGWHEEL_INJECT_WRITE_FAILURE`,
-//! the test hook of `report::atomic::write_all_or_nothing`, which fails
-//! after writing its temporaries and before renaming any) — leaves every
-//! file byte for byte as it was, and no temporary behind.
+//! because writing fails (injected with `SLUNGWHEEL_FAULT=fail-after:5`,
+//! the test hook of `report::commit`, here after the new files were
+//! written to the staging folder and before it is swapped in) — leaves
+//! every file byte for byte as it was, and no temporary behind.
+//! `tests/commit.rs` injects the failure at every step.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -15,12 +16,14 @@ use common::{command, root, scratch, stderr};
 const EXAMPLE: &str = "problems/container-8x8x20.toml";
 const EXAMPLE_SI: &str = "problems/container-si.toml";
 const FRONT: [&str; 3] = ["front.csv", "front.json", "front.svg"];
-const INJECT: &str = report::atomic::INJECT_WRITE_FAILURE;
+const INJECT: &str = report::commit::FAULT_HOOK;
+/// Step 5 of a commit is "the new files are written in the staging folder".
+const AFTER_WRITING: &str = "fail-after:5";
 
 fn run(args: &[&str], inject_write_failure: bool) -> Output {
     let mut command = command(args);
     if inject_write_failure {
-        command.env(INJECT, "1");
+        command.env(INJECT, AFTER_WRITING);
     } else {
         command.env_remove(INJECT);
     }
@@ -100,7 +103,7 @@ fn a_write_that_fails_after_the_temporaries_leaves_the_earlier_front_untouched()
     assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
     let message = stderr(&failed);
     assert!(
-        message.contains("cannot write") && message.contains(INJECT),
+        message.contains("cannot write") && message.contains("files written"),
         "{message}"
     );
     assert!(!message.contains("panicked"), "{message}");
@@ -129,11 +132,9 @@ fn a_write_that_fails_into_a_new_folder_leaves_it_empty() {
     let out = dir.join("out");
     let failed = run(&solve_args(EXAMPLE, &out, "3"), true);
     assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
-    // The folder may have been created for the temporaries, but nothing
-    // is left in it.
-    if out.exists() {
-        assert!(contents(&out).is_empty(), "{:?}", names(&contents(&out)));
-    }
+    // The folder appears only with its files.
+    assert!(!out.exists(), "{:?}", names(&contents(&out)));
+    assert_eq!(names(&contents(&dir)), [".out.lock"]);
 }
 
 #[test]
