@@ -56,8 +56,18 @@ fn a_box_of_1e303_ft_is_refused_instead_of_looping_for_ever() {
     let problem = edited(&dir, "p.toml", "\nlength = 20.0", "\nlength = 1e303");
     let out = dir.join("out");
     for args in [
-        vec!["solve", problem.to_str().unwrap(), "--out", out.to_str().unwrap()],
-        vec!["curves", problem.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        vec![
+            "solve",
+            problem.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        vec![
+            "curves",
+            problem.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
     ] {
         let result = run_within(&args, Duration::from_secs(20));
         refused(
@@ -104,7 +114,10 @@ fn counts_beyond_their_limits_are_refused_naming_the_limit() {
             vec!["solve", EXAMPLE, "--threads", "100000"],
             "--threads: 100000 is out of range; expected an integer in [1, ",
         ),
-        (vec!["solve", EXAMPLE, "--threads", "0"], "--threads: 0 is out of range"),
+        (
+            vec!["solve", EXAMPLE, "--threads", "0"],
+            "--threads: 0 is out of range",
+        ),
     ] {
         let out = run_within(&args, Duration::from_secs(20));
         refused(&out, phrase);
@@ -118,7 +131,14 @@ fn threads_are_capped_at_four_per_core() {
     let out_dir = dir.join("out");
     let most = (4 * cores).to_string();
     let over = (4 * cores + 1).to_string();
-    let out = run(&["solve", EXAMPLE, "--threads", &over, "--out", out_dir.to_str().unwrap()]);
+    let out = run(&[
+        "solve",
+        EXAMPLE,
+        "--threads",
+        &over,
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
     refused(
         &out,
         &format!("expected an integer in [1, {most}] (4 × the {cores} available core"),
@@ -141,19 +161,49 @@ fn threads_are_capped_at_four_per_core() {
 fn messages_write_huge_and_tiny_numbers_with_an_exponent() {
     for (args, phrase) in [
         (
-            vec!["check", EXAMPLE, "--fraction", "0.05", "--radius", "1e308", "--spin", "1"],
+            vec![
+                "check",
+                EXAMPLE,
+                "--fraction",
+                "0.05",
+                "--radius",
+                "1e308",
+                "--spin",
+                "1",
+            ],
             "--radius: 1e308 ft does not fit in the box",
         ),
         (
-            vec!["check", EXAMPLE, "--fraction", "1e300", "--radius", "1", "--spin", "1"],
+            vec![
+                "check",
+                EXAMPLE,
+                "--fraction",
+                "1e300",
+                "--radius",
+                "1",
+                "--spin",
+                "1",
+            ],
             "--fraction: 1e300 is out of range",
         ),
         (
-            vec!["modes", EXAMPLE, "--drag-to-weight=-5e-324", "--cable", "60"],
+            vec![
+                "modes",
+                EXAMPLE,
+                "--drag-to-weight=-5e-324",
+                "--cable",
+                "60",
+            ],
             "--drag-to-weight: -5e-324 is out of range",
         ),
         (
-            vec!["modes", EXAMPLE, "--drag-to-weight", "0.05", "--cable=-1e300"],
+            vec![
+                "modes",
+                EXAMPLE,
+                "--drag-to-weight",
+                "0.05",
+                "--cable=-1e300",
+            ],
             "--cable: -1e300 is out of range",
         ),
     ] {
@@ -161,13 +211,33 @@ fn messages_write_huge_and_tiny_numbers_with_an_exponent() {
     }
     // Valid but extreme values in the reports themselves.
     let out = run(&[
-        "check", EXAMPLE, "--fraction", "0.05", "--radius", "5e-324", "--spin", "1e300",
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "0.05",
+        "--radius",
+        "5e-324",
+        "--spin",
+        "1e300",
     ]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.contains("radius 5e-324 ft, spin 1e300 rad/s"), "{text}");
-    assert!(text.lines().all(|line| line.chars().count() < 200), "{text}");
-    let out = run(&["modes", EXAMPLE, "--drag-to-weight", "5e-324", "--cable", "1e300"]);
+    assert!(
+        text.contains("radius 5e-324 ft, spin 1e300 rad/s"),
+        "{text}"
+    );
+    assert!(
+        text.lines().all(|line| line.chars().count() < 200),
+        "{text}"
+    );
+    let out = run(&[
+        "modes",
+        EXAMPLE,
+        "--drag-to-weight",
+        "5e-324",
+        "--cable",
+        "1e300",
+    ]);
     assert!(stdout(&out).lines().all(|line| line.chars().count() < 200));
 }
 
@@ -185,7 +255,12 @@ fn files_of(dir: &Path) -> Vec<(String, Vec<u8>)> {
 }
 
 fn to_dev_full(args: &[&str], stream: &str) -> Output {
-    let full = || std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let full = || {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap()
+    };
     let mut command = command(args);
     match stream {
         "stdout" => command.stdout(full()),
@@ -199,7 +274,9 @@ fn an_unwritable_stdout_exits_2_with_the_earlier_result_untouched() {
     let dir = scratch("dev-full");
     let out = dir.join("out");
     let out_arg = out.to_str().unwrap();
-    let first = run(&["solve", EXAMPLE, "--out", out_arg, "--points", "2", "--quiet"]);
+    let first = run(&[
+        "solve", EXAMPLE, "--out", out_arg, "--points", "2", "--quiet",
+    ]);
     assert_eq!(first.status.code(), Some(0), "{}", stderr(&first));
     let first = run(&["curves", EXAMPLE, "--out", out_arg, "--points", "3"]);
     assert_eq!(first.status.code(), Some(0), "{}", stderr(&first));
@@ -227,9 +304,24 @@ fn an_unwritable_stderr_never_panics_and_keeps_the_exit_code() {
     for (args, code) in [
         (vec!["solve", bad.to_str().unwrap(), "--out", out_arg], 2),
         (vec!["solve", "no/such/file.toml"], 2),
-        (vec!["check", EXAMPLE, "--fraction", "2", "--radius", "1", "--spin", "1"], 2),
+        (
+            vec![
+                "check",
+                EXAMPLE,
+                "--fraction",
+                "2",
+                "--radius",
+                "1",
+                "--spin",
+                "1",
+            ],
+            2,
+        ),
         (vec!["solve", EXAMPLE, "--out", out_arg, "--points", "2"], 0),
-        (vec!["curves", EXAMPLE, "--out", out_arg, "--points", "2"], 0),
+        (
+            vec!["curves", EXAMPLE, "--out", out_arg, "--points", "2"],
+            0,
+        ),
         (vec!["solve", EXAMPLE, "--bogus-flag"], 2),
     ] {
         let result = to_dev_full(&args, "stderr");
@@ -247,7 +339,11 @@ fn data_goes_to_stdout_and_status_lines_to_stderr() {
     assert!(!stdout(&solved).contains("wrote"));
     for name in ["front.json", "front.csv", "front.svg"] {
         let line = format!("wrote {}", out.join(name).display());
-        assert!(stderr(&solved).lines().any(|l| l == line), "{}", stderr(&solved));
+        assert!(
+            stderr(&solved).lines().any(|l| l == line),
+            "{}",
+            stderr(&solved)
+        );
     }
     let curves = run(&["curves", EXAMPLE, "--out", out_arg, "--points", "2"]);
     assert!(stdout(&curves).starts_with("drag_to_weight,"));
@@ -259,18 +355,43 @@ fn data_goes_to_stdout_and_status_lines_to_stderr() {
 fn names_with_control_characters_are_refused_and_never_reach_the_terminal_raw() {
     let dir = scratch("names");
     let name_line = "name = \"8x8x20 ft container, single-point suspension\"";
-    for (k, bad) in ["a\\u0000b", "\\u001b]0;pwned\\u0007", "x\\uFFFE"].iter().enumerate() {
-        let problem = edited(&dir, &format!("p{k}.toml"), name_line, &format!("name = \"{bad}\""));
+    for (k, bad) in ["a\\u0000b", "\\u001b]0;pwned\\u0007", "x\\uFFFE"]
+        .iter()
+        .enumerate()
+    {
+        let problem = edited(
+            &dir,
+            &format!("p{k}.toml"),
+            name_line,
+            &format!("name = \"{bad}\""),
+        );
         let out = dir.join("out");
-        let result = run(&["solve", problem.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        let result = run(&[
+            "solve",
+            problem.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
         refused(&result, "name: contains U+");
         let all = [result.stdout.as_slice(), result.stderr.as_slice()].concat();
-        assert!(!all.contains(&0x1b) && !all.contains(&0x07) && !all.contains(&0), "{bad}");
+        assert!(
+            !all.contains(&0x1b) && !all.contains(&0x07) && !all.contains(&0),
+            "{bad}"
+        );
         assert!(!out.exists());
     }
     // Unknown keys and values are quoted with their control characters escaped.
     let problem = edited(&dir, "key.toml", "cd = 0.8", "cd = 0.8\n\"\\u001b[2J\" = 1");
-    let result = run(&["check", problem.to_str().unwrap(), "--fraction", "0", "--radius", "1", "--spin", "0"]);
+    let result = run(&[
+        "check",
+        problem.to_str().unwrap(),
+        "--fraction",
+        "0",
+        "--radius",
+        "1",
+        "--spin",
+        "0",
+    ]);
     refused(&result, r"aero.\u{1b}[2J: unknown key");
     assert!(!result.stderr.contains(&0x1b));
 }
@@ -290,10 +411,18 @@ fn a_problem_file_named_dots_writes_under_out_not_beside_it() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     top.sort();
-    assert_eq!(top, ["...toml", "out"], "nothing is written beside the problem");
+    assert_eq!(
+        top,
+        ["...toml", "out"],
+        "nothing is written beside the problem"
+    );
     // The stem of `...toml` is `..`.
     let out = work.join("out").join("problem");
-    assert!(out.join("front.json").is_file(), "{:?}", std::fs::read_dir(work.join("out")));
+    assert!(
+        out.join("front.json").is_file(),
+        "{:?}",
+        std::fs::read_dir(work.join("out"))
+    );
 }
 
 /// With `cn_beta = 0` the box has no weathercock stability: the lateral
@@ -305,12 +434,31 @@ fn a_margin_of_minus_infinity_never_reads_as_met() {
     let dir = scratch("no-weathercock");
     let problem = edited(&dir, "p.toml", "cn_beta = 0.3", "cn_beta = 0.0");
     let problem = problem.to_str().unwrap();
-    let check = run(&["check", problem, "--fraction", "0.002", "--radius", "0.3", "--spin", "0", "--json"]);
+    let check = run(&[
+        "check",
+        problem,
+        "--fraction",
+        "0.002",
+        "--radius",
+        "0.3",
+        "--spin",
+        "0",
+        "--json",
+    ]);
     assert_eq!(check.status.code(), Some(1), "{}", stderr(&check));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&check)).unwrap();
     assert_eq!(doc["pass"], false);
     assert_eq!(doc["lateral"]["pass"], false);
-    let check = run(&["check", problem, "--fraction", "0.002", "--radius", "0.3", "--spin", "0"]);
+    let check = run(&[
+        "check",
+        problem,
+        "--fraction",
+        "0.002",
+        "--radius",
+        "0.3",
+        "--spin",
+        "0",
+    ]);
     assert!(stdout(&check).contains("FAIL"));
 
     let out = dir.join("out");
@@ -326,7 +474,10 @@ fn a_margin_of_minus_infinity_never_reads_as_met() {
         .any(|point| point["lateral"]["margin"].is_null());
     if minus_infinity {
         assert_eq!(solved.status.code(), Some(1), "{text}");
-        assert!(text.contains("does not meet the lateral requirement"), "{text}");
+        assert!(
+            text.contains("does not meet the lateral requirement"),
+            "{text}"
+        );
     } else {
         assert_ne!(doc["status"], "optimal", "{text}");
     }

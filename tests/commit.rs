@@ -123,7 +123,12 @@ fn a_solve_killed_at_any_step_leaves_one_runs_files_and_the_next_run_tidies_up()
             steps = step - 1;
             break;
         }
-        assert!(killed(&run), "step {step}: {:?} {}", run.status, stderr(&run));
+        assert!(
+            killed(&run),
+            "step {step}: {:?} {}",
+            run.status,
+            stderr(&run)
+        );
         let (_, points) = one_runs_front(&out);
         assert!(points == 2 || points == 3, "step {step}: {points} points");
         saw_new |= points == 3;
@@ -154,7 +159,12 @@ fn a_first_solve_killed_at_any_step_leaves_no_folder_or_a_whole_one() {
     let base = scratch("kill-new");
     let out = base.join("out");
     for step in 1..=MAX_STEPS {
-        let run = solve(out.to_str().unwrap(), 2, Some(format!("kill-after:{step}")), None);
+        let run = solve(
+            out.to_str().unwrap(),
+            2,
+            Some(format!("kill-after:{step}")),
+            None,
+        );
         if run.status.success() {
             break;
         }
@@ -250,7 +260,10 @@ fn a_failure_at_any_step_before_the_commit_point_changes_nothing() {
                 other => panic!("{name}, step {step}: {other:?} {}", stderr(&run)),
             }
         }
-        assert!(failures >= 3, "{name}: {failures} steps before the commit point");
+        assert!(
+            failures >= 3,
+            "{name}: {failures} steps before the commit point"
+        );
         users_files_are_there(&out);
     }
 }
@@ -310,5 +323,8 @@ fn concurrent_solves_into_one_folder_each_land_whole() {
         done.store(true, Ordering::Relaxed);
         reader.join().unwrap();
     });
-    assert!(observed.load(Ordering::Relaxed) > 0, "the reader saw nothing");
+    assert!(
+        observed.load(Ordering::Relaxed) > 0,
+        "the reader saw nothing"
+    );
 }

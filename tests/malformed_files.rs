@@ -472,7 +472,9 @@ fn assert_says_where(error: &ProblemError, text: &str, mutation: &Mutation) {
                 context()
             );
         }
-        ProblemError::Io { .. } => panic!("an I/O error from text: {}", context()),
+        ProblemError::Io { .. } | ProblemError::TooLarge { .. } => {
+            panic!("a read error from text: {}", context())
+        }
     }
 }
 

@@ -111,7 +111,10 @@ fn the_worst_inputs_of_the_largest_size_stay_under_the_cap() {
         ("nesting", filled("a = ", "[", "")),
         ("a comment", filled("#", "x", "\n")),
         ("zero bytes", vec![0; MAX_FILE_BYTES as usize]),
-        ("the example, then junk", [EXAMPLE.as_bytes(), &[0xff; 1000]].concat()),
+        (
+            "the example, then junk",
+            [EXAMPLE.as_bytes(), &[0xff; 1000]].concat(),
+        ),
     ] {
         assert!(bytes.len() as u64 <= MAX_FILE_BYTES, "{what}");
         let peak = peak_of_reading(&path, &bytes);
@@ -130,7 +133,10 @@ fn a_file_over_the_limit_costs_no_more_than_the_limit() {
     PEAK.with(|peak| peak.set(before));
     assert!(Problem::from_file(Path::new("/dev/zero")).is_err());
     let peak = PEAK.with(Cell::get) - before;
-    assert!(peak <= 3 * MAX_FILE_BYTES as isize, "/dev/zero: {peak} bytes");
+    assert!(
+        peak <= 3 * MAX_FILE_BYTES as isize,
+        "/dev/zero: {peak} bytes"
+    );
 }
 
 proptest! {

@@ -52,7 +52,10 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
             "front.json",
             report::front::front_json_of_run(&problem, &solution, &run),
         ),
-        ("front.csv", report::front::front_csv_of_run(&solution, &run)),
+        (
+            "front.csv",
+            report::front::front_csv_of_run(&solution, &run),
+        ),
         (
             "front.svg",
             report::plot::front_svg_of_run(&problem, &solution, &run)?.into_bytes(),

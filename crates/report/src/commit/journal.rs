@@ -68,12 +68,13 @@ pub(super) fn commit(
     // The commit point: the journal says what to finish.
     fault::after_commit();
     Ok(roll_forward(layout, &renames, &fault::after_commit)
-        .err().map(|error| {
-        format!(
-            "could not finish replacing the files in {} ({error}); the next run into it will",
-            dir.display()
-        )
-    }))
+        .err()
+        .map(|error| {
+            format!(
+                "could not finish replacing the files in {} ({error}); the next run into it will",
+                dir.display()
+            )
+        }))
 }
 
 /// Writes the journal atomically: a temporary beside it, fsynced, renamed

@@ -136,12 +136,8 @@ fn cannot_create_here(error: &io::Error) -> bool {
 /// `dir` as a real absolute path: canonical if it exists (it must be a
 /// folder), else its canonical parent (created) joined with its name.
 fn real_path(dir: &Path) -> Result<PathBuf, ReportError> {
-    let not_a_folder = |why: &str| {
-        io_error(dir)(io::Error::new(
-            io::ErrorKind::NotADirectory,
-            why.to_owned(),
-        ))
-    };
+    let not_a_folder =
+        |why: &str| io_error(dir)(io::Error::new(io::ErrorKind::NotADirectory, why.to_owned()));
     match fs::metadata(dir) {
         Ok(metadata) if metadata.is_dir() => fs::canonicalize(dir).map_err(io_error(dir)),
         Ok(_) => Err(not_a_folder("a file is in the way of the output folder")),
@@ -223,7 +219,10 @@ mod tests {
         let file = root.path().join("out");
         fs::write(&file, b"mine").unwrap();
         let error = Layout::open(&file).unwrap_err();
-        assert!(error.to_string().contains("a file is in the way"), "{error}");
+        assert!(
+            error.to_string().contains("a file is in the way"),
+            "{error}"
+        );
         assert_eq!(fs::read(&file).unwrap(), b"mine");
     }
 }

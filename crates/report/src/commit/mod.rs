@@ -297,7 +297,10 @@ mod tests {
         assert_eq!(fs::read(dir.join("mine.txt")).unwrap(), b"mine");
         // Both versions of a name in both folders are kept: the old
         // folder stays, and the user is told.
-        assert_eq!(fs::read(dir.join("front.csv.notes")).unwrap(), b"newer notes");
+        assert_eq!(
+            fs::read(dir.join("front.csv.notes")).unwrap(),
+            b"newer notes"
+        );
         assert_eq!(fs::read(old.join("front.csv.notes")).unwrap(), b"notes");
         assert!(!old.join("front.json").exists());
         assert_eq!(committed.notes.len(), 1, "{:?}", committed.notes);
@@ -354,7 +357,11 @@ mod tests {
         let journal = root.path().join(".out.journal");
         fs::write(&journal, "something else\n").unwrap();
         let error = replace_files(&dir, &files("two")).unwrap_err();
-        assert!(error.to_string().contains("not a slungwheel commit journal"));
+        assert!(
+            error
+                .to_string()
+                .contains("not a slungwheel commit journal")
+        );
         assert_eq!(listing(&dir)["front.json"], b"front.json of one");
         assert_eq!(fs::read(&journal).unwrap(), b"something else\n");
     }

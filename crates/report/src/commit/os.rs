@@ -28,7 +28,11 @@ pub(super) fn is_unsupported(error: &io::Error) -> bool {
 /// Whether a hard link failed because the file system has none (or not
 /// here): the commit then replaces files one by one instead.
 pub(super) fn is_unsupported_link(error: &io::Error) -> bool {
-    is_unsupported(error) || matches!(Errno::from_io_error(error), Some(Errno::PERM | Errno::MLINK))
+    is_unsupported(error)
+        || matches!(
+            Errno::from_io_error(error),
+            Some(Errno::PERM | Errno::MLINK)
+        )
 }
 
 /// Swaps the two folders `a` and `b` in one step (`RENAME_EXCHANGE`).
@@ -82,10 +86,7 @@ pub(super) fn sync_folder(path: &Path) -> io::Result<()> {
 /// Ends the process at once with SIGKILL, as a crash or `kill -9` would:
 /// no destructor runs and nothing is tidied.
 pub(super) fn kill_self() -> ! {
-    let _ = rustix::process::kill_process(
-        rustix::process::getpid(),
-        rustix::process::Signal::KILL,
-    );
+    let _ = rustix::process::kill_process(rustix::process::getpid(), rustix::process::Signal::KILL);
     // SIGKILL cannot be caught; this is never reached.
     std::process::abort()
 }

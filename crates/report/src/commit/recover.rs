@@ -5,14 +5,14 @@
 //! the lock no live run owns any of them, since only the lock's holder
 //! creates them and it removes them before letting go.
 
-use std::ffi::OsStr;
-use std::fs;
-use std::os::unix::fs::MetadataExt;
+use super::io_error;
 use super::journal::{self, temporary_prefix};
 use super::layout::{Layout, is_temporary_name};
 use super::swap::{CREATING_SUFFIX, Collision, STAGED_SUFFIX, tidy_old_folder};
-use super::io_error;
 use crate::ReportError;
+use std::ffi::OsStr;
+use std::fs;
+use std::os::unix::fs::MetadataExt;
 
 /// Recovers the folder of `layout`; `reports` are the file names commits
 /// write there. Returns notes for the user about what had to stay.
@@ -60,9 +60,9 @@ pub(super) fn recover(layout: &Layout, reports: &[&str]) -> Result<Vec<String>, 
     if let Ok(entries) = fs::read_dir(&layout.dir) {
         for entry in entries.flatten() {
             let name = entry.file_name();
-            let stale = reports.iter().any(|report| {
-                is_temporary_name(&name, OsStr::new(&temporary_prefix(report)))
-            });
+            let stale = reports
+                .iter()
+                .any(|report| is_temporary_name(&name, OsStr::new(&temporary_prefix(report))));
             if stale && entry.file_type().is_ok_and(|kind| kind.is_file()) {
                 let _ = fs::remove_file(entry.path());
             }

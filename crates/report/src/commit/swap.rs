@@ -59,8 +59,7 @@ pub(super) fn commit(
 ) -> Result<Swapped, ReportError> {
     let dir = &layout.dir;
     let staging = create_staging(beside)?;
-    fault::before_commit(dir, "staging folder created")
-        .inspect_err(|_| discard(&staging))?;
+    fault::before_commit(dir, "staging folder created").inspect_err(|_| discard(&staging))?;
     match fill(layout, &staging, files) {
         Ok(()) => {}
         Err(Stop::Unsupported) => {
@@ -129,8 +128,7 @@ fn create_staging(beside: &Beside) -> Result<PathBuf, ReportError> {
         match fs::create_dir(&path) {
             Ok(()) => break path,
             Err(error)
-                if error.kind() == io::ErrorKind::AlreadyExists
-                    && attempts + 1 < NAME_ATTEMPTS =>
+                if error.kind() == io::ErrorKind::AlreadyExists && attempts + 1 < NAME_ATTEMPTS =>
             {
                 attempts += 1;
             }
@@ -275,8 +273,8 @@ pub(super) fn tidy_old_folder(
         };
         let _ = match fs::symlink_metadata(&to) {
             Ok(there) => {
-                let was_replaced = !here.is_dir()
-                    && replaced.iter().any(|file| OsStr::new(file) == name);
+                let was_replaced =
+                    !here.is_dir() && replaced.iter().any(|file| OsStr::new(file) == name);
                 if os::same_file(&here, &there) || was_replaced {
                     fs::remove_file(&from)
                 } else if collision == Collision::OldWins && !here.is_dir() && !there.is_dir() {
