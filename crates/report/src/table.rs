@@ -126,7 +126,11 @@ pub fn unmet_requirements(problem: &Problem, solution: &Solution) -> Vec<String>
                     required.kind.name(),
                     prose(worst.value),
                     prose(required.value),
-                    if check.met() { "" } else { ", and it is not proven" },
+                    if check.met() {
+                        ""
+                    } else {
+                        ", and it is not proven"
+                    },
                 ));
             }
         }
