@@ -44,6 +44,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod complex_interval;
 pub mod dual;
 pub mod error;
 pub mod hurwitz;
@@ -55,6 +56,7 @@ pub mod roots;
 pub mod scalar;
 pub mod spin_poly;
 
+pub use complex_interval::ComplexInterval;
 pub use dual::Dual;
 pub use error::StabilityError;
 pub use hurwitz::{hurwitz_matrix, hurwitz_minors, is_hurwitz};
@@ -62,6 +64,7 @@ pub use interval::Interval;
 pub use margin::{
     Failure, HurwitzMargin, MarginKind, decay_rate, hurwitz_margin, min_damping, quartic_eta,
 };
+pub use nalgebra::Complex;
 pub use poly::Poly;
 pub use regions::{Condition, quartic_delta3};
 pub use roots::{Root, roots, try_roots};

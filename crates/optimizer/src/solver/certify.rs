@@ -21,6 +21,9 @@ const ACTIVE_TOLERANCE: f64 = 1e-7;
 /// Relative steps below a sampled worst case at which a proof is tried,
 /// tightest first, before falling back to the requirement itself.
 const BOUND_STEPS: [f64; 2] = [1e-10, 1e-6];
+/// Boxes each of those tighter proofs may take: they only sharpen the
+/// reported bound, so they give up sooner than a proof of the requirement.
+const TIGHT_BUDGET: u64 = 2_000;
 
 impl Sizing<'_> {
     /// The sampled worst case of a margin over the envelope.
@@ -80,17 +83,23 @@ impl Sizing<'_> {
                 }
             }
         }
+        let tight = tries.len();
         tries.push(requirement.value);
         let mut boxes = 0;
         let mut last = None;
-        for bound in tries {
+        for (k, bound) in tries.into_iter().enumerate() {
             // A bound on t½ is proven as one on σ = ln 2/t½, rounded up.
             let region = Requirement {
                 kind: requirement.kind,
                 value: bound,
             }
             .region(&self.scales);
-            let report = self.prover.prove(mode, design, &region);
+            let budget = if k < tight {
+                TIGHT_BUDGET
+            } else {
+                crate::proof::BOX_BUDGET
+            };
+            let report = self.prover.prove_within(mode, design, &region, budget);
             self.record_proof(report.boxes);
             boxes += report.boxes;
             if report.proven() {

@@ -1,0 +1,247 @@
+//! Proofs that a design meets a requirement everywhere in the continuous
+//! envelope `[δlo, δhi] × [llo, lhi]`, not only at sampled points.
+//!
+//! The envelope is covered by boxes of `(δ, u)`, `u = L/l` the inverse
+//! cable length in the load's units. On each box a test encloses, in
+//! interval arithmetic with outward rounding ([`stability::Interval`]),
+//! quantities that must be positive; every constant is recomputed from the
+//! problem file's numbers in interval arithmetic, through the one expansion
+//! of the quartics ([`model::family`]), so no rounding can turn a failing
+//! design into a proven one. Two tests:
+//!
+//! * **Conditions** ([`conditions`]), for the Hurwitz margin: every
+//!   coefficient positive and `η − c ≥ 0`, with `Δ3` in factored form.
+//!   Each is enclosed by interval evaluation and by the mean-value form
+//!   (centre value plus an interval gradient times the box's half-widths),
+//!   whose excess shrinks with the square of the box's width. Every
+//!   condition is affine in `u`, so it is decided on the two cable limits;
+//!   where it is monotone in δ too, at a single corner, exactly.
+//!   The decay rate is tested the same way on the shifted quartic
+//!   `p(λ − σ)`.
+//! * **Roots** ([`roots`]), for the damping ratio: each root enclosed by
+//!   Krawczyk's test over the whole box, its margin by the mean-value form
+//!   through `dλ/dx = −(∂p/∂x)(λ)/p'(λ)`. The rotated quartic's expanded
+//!   conditions are tiny differences of large terms for a lightly damped
+//!   load; its roots are not.
+//!
+//! A box that is proven is done; a condition below zero at a box's centre
+//! (certainly, in interval arithmetic) refutes the requirement there;
+//! otherwise the box is reduced to a face where every open quantity is
+//! monotone, or halved across its wider side (relative to the envelope).
+//! A box budget, and a floor on box widths, end a proof that can neither
+//! succeed nor fail — a margin within rounding of its requirement — as
+//! undecided; an undecided design is never reported as meeting its
+//! requirement.
+
+mod conditions;
+mod roots;
+mod search;
+
+use model::family::{self, AeroConstants, Inertias, Quartic};
+use model::{FlightCondition, Mode, Scales, SlungLoad, Wheel};
+use stability::{Interval, Real};
+
+use crate::problem::Envelope;
+use crate::requirement::Region;
+
+use conditions::ConditionTest;
+use roots::RootTest;
+use search::{Cell, Search, Verdict};
+
+/// Boxes a single proof may examine before it is declared undecided.
+pub const BOX_BUDGET: u64 = 20_000;
+
+/// How a proof ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// The requirement holds everywhere in the envelope.
+    Proven,
+    /// It fails at this envelope point (δ, l): a certain counterexample.
+    Refuted {
+        /// δ of the counterexample.
+        drag_to_weight: f64,
+        /// Cable length of the counterexample, in the problem's units.
+        cable_length: f64,
+    },
+    /// Neither could be shown within the budget: the margin is within
+    /// rounding of the requirement near this point.
+    Undecided {
+        /// δ where the proof stalled.
+        drag_to_weight: f64,
+        /// Cable length where it stalled.
+        cable_length: f64,
+    },
+}
+
+/// A proof's outcome and its cost.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProofReport {
+    /// How it ended.
+    pub outcome: Outcome,
+    /// Boxes examined (each one enclosure and one point evaluation).
+    pub boxes: u64,
+}
+
+impl ProofReport {
+    /// Whether the requirement was proven.
+    pub fn proven(&self) -> bool {
+        self.outcome == Outcome::Proven
+    }
+}
+
+/// Everything a proof needs about the problem, enclosed once.
+#[derive(Debug, Clone)]
+pub struct Prover {
+    system: SlungLoad,
+    scales: Scales,
+    aero: AeroConstants<Interval>,
+    /// δ range, exact.
+    delta: Interval,
+    /// `u = L/l` range, rounded outwards.
+    inverse_length: Interval,
+}
+
+/// A design's inertias and gyroscopic stiffness, enclosed.
+#[derive(Debug, Clone, Copy)]
+pub struct EnclosedDesign {
+    inertias: Inertias<Interval>,
+    /// `s = H²/A'` in the load's units.
+    spin: Interval,
+}
+
+/// The mode's quartic of a design at `(δ, u)`, in any number type built
+/// from intervals.
+pub(crate) trait QuarticSource {
+    fn quartic<T: Real + From<Interval>>(&self, delta: T, u: T) -> Quartic<T>;
+}
+
+/// One mode of one design on one system.
+struct DesignQuartic<'a> {
+    prover: &'a Prover,
+    design: &'a EnclosedDesign,
+    mode: Mode,
+}
+
+impl QuarticSource for DesignQuartic<'_> {
+    fn quartic<T: Real + From<Interval>>(&self, delta: T, u: T) -> Quartic<T> {
+        let lift = |x: Interval| T::from(x);
+        let flight = FlightCondition::new(&self.prover.aero.map(lift), delta);
+        let inertias = self.design.inertias.map(lift);
+        match self.mode {
+            Mode::Lateral => family::lateral(&inertias, &flight, u, lift(self.design.spin)),
+            Mode::Longitudinal => family::longitudinal(&inertias, &flight, u),
+        }
+    }
+}
+
+impl Prover {
+    /// The prover for a problem's system and envelope.
+    pub fn new(system: &SlungLoad, envelope: &Envelope) -> Self {
+        let scales = Scales::natural(system);
+        let length = Interval::point(scales.length);
+        let u_lo = (length / Interval::point(envelope.cable_length.hi)).lo;
+        let u_hi = (length / Interval::point(envelope.cable_length.lo)).hi;
+        Prover {
+            system: *system,
+            scales,
+            aero: AeroConstants::new(system, &scales),
+            delta: Interval::new(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi),
+            inverse_length: Interval::new(u_lo, u_hi),
+        }
+    }
+
+    /// The units the proof works in.
+    pub fn scales(&self) -> &Scales {
+        &self.scales
+    }
+
+    /// The wheel's inertias and `s = H²/A'`, enclosed from its numbers.
+    pub fn enclose(&self, wheel: &Wheel) -> EnclosedDesign {
+        let inertias = family::inertias::<Interval>(
+            &self.system,
+            wheel.shape,
+            wheel.fraction,
+            wheel.radius,
+            &self.scales,
+        );
+        let omega = Interval::point(wheel.spin) * Interval::point(self.scales.time);
+        let h = inertias.polar * omega;
+        EnclosedDesign {
+            inertias,
+            spin: h.square() / inertias.roll,
+        }
+    }
+
+    /// Proves that `mode` of the design keeps its roots in `region`
+    /// everywhere in the envelope.
+    pub fn prove(&self, mode: Mode, design: &EnclosedDesign, region: &Region) -> ProofReport {
+        self.prove_within(mode, design, region, BOX_BUDGET)
+    }
+
+    /// [`Prover::prove`] with at most `budget` boxes.
+    pub fn prove_within(
+        &self,
+        mode: Mode,
+        design: &EnclosedDesign,
+        region: &Region,
+        budget: u64,
+    ) -> ProofReport {
+        let source = DesignQuartic {
+            prover: self,
+            design,
+            mode,
+        };
+        let whole = Cell {
+            delta: self.delta,
+            u: self.inverse_length,
+        };
+        let (verdict, boxes) = match *region {
+            // The shifted quartic's conditions are cheaper to enclose than
+            // its roots, for the decay rate as for the margin itself.
+            Region::Hurwitz { .. } | Region::Decay { .. } => {
+                let mut test = ConditionTest::new(&source, *region);
+                run(&mut test, whole, budget)
+            }
+            Region::Sector { zeta } => {
+                let mut test = RootTest {
+                    source: &source,
+                    zeta,
+                };
+                run(&mut test, whole, budget)
+            }
+        };
+        let at = |cell: Cell| {
+            let (delta, u) = cell.centre();
+            (delta, self.scales.length / u)
+        };
+        let outcome = match verdict {
+            Verdict::Proven => Outcome::Proven,
+            Verdict::Refuted(cell) => {
+                let (drag_to_weight, cable_length) = at(cell);
+                Outcome::Refuted {
+                    drag_to_weight,
+                    cable_length,
+                }
+            }
+            Verdict::Undecided(cell) => {
+                let (drag_to_weight, cable_length) = at(cell);
+                Outcome::Undecided {
+                    drag_to_weight,
+                    cable_length,
+                }
+            }
+        };
+        ProofReport { outcome, boxes }
+    }
+}
+
+fn run<T: search::BoxTest>(test: &mut T, whole: Cell, budget: u64) -> (Verdict, u64) {
+    let mut search = Search {
+        test,
+        whole,
+        boxes: 0,
+        budget,
+    };
+    let verdict = search.prove(whole);
+    (verdict, search.boxes)
+}
