@@ -11,7 +11,9 @@
 //!
 //! Both are the determinants of the seed's matrices (1) and (2), which
 //! [`eom`] builds as polynomial matrices in λ so that the expansions can be
-//! checked rather than trusted.
+//! checked rather than trusted. [`state_space`] writes the same equations
+//! as `ẋ = A x`, with the tension change and the rigid-cable row eliminated,
+//! and integrates them exactly with the matrix exponential.
 //!
 //! ```
 //! use slungwheel_model::{SlungLoad, Wheel};
@@ -26,10 +28,12 @@
 pub mod eom;
 pub mod family;
 pub mod quartic;
+pub mod state_space;
 pub mod system;
 
 pub use family::{AeroConstants, Inertias, Quartic, Scales};
 pub use quartic::{Mode, QuarticInCable, lateral_quartic, longitudinal_quartic, quartic};
+pub use state_space::{Quantity, StateSpace, StateVariable};
 pub use system::{
     Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape,
 };
