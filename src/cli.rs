@@ -35,6 +35,10 @@ pub enum Command {
     /// Roots of both quartics at one flight condition, with damping ratio,
     /// natural frequency, period and margins.
     Modes(ModesArgs),
+    /// The lateral motion after a side gust (sway velocity U0·tan 1°, yaw
+    /// rate 1°/s), integrated exactly from Eqs. (1)-(2), with the wheel and
+    /// without; writes simulate.csv and simulate.svg.
+    Simulate(SimulateArgs),
 }
 
 /// A wheel design given on the command line.
@@ -127,4 +131,26 @@ pub struct ModesArgs {
     /// A wheel (all three or none: none means the box alone).
     #[command(flatten)]
     pub wheel: WheelArgs,
+}
+
+/// `simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The problem file (TOML).
+    pub problem: PathBuf,
+    /// Drag-to-weight ratio D/W of the flight condition (> 0).
+    #[arg(long, value_name = "D")]
+    pub drag_to_weight: f64,
+    /// Cable length l, in ft (imperial) or m (SI) (> 0).
+    #[arg(long, value_name = "L")]
+    pub cable: f64,
+    /// A wheel (all three or none: none means the box alone).
+    #[command(flatten)]
+    pub wheel: WheelArgs,
+    /// Simulated time in s, at most 86400 [default: 6 periods of the slowest oscillatory mode, at most 600 s].
+    #[arg(long, value_name = "T")]
+    pub duration: Option<f64>,
+    /// Folder for simulate.csv and simulate.svg [default: out/<problem file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }

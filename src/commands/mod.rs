@@ -12,6 +12,7 @@ mod check;
 mod curves;
 mod modes;
 mod progress;
+mod simulate;
 mod solve;
 
 use std::path::{Path, PathBuf};
@@ -63,6 +64,7 @@ pub fn run(cli: Cli) -> Result<Outcome> {
         Command::Check(args) => check::run(args),
         Command::Curves(args) => curves::run(args),
         Command::Modes(args) => modes::run(args),
+        Command::Simulate(args) => simulate::run(args),
     }
 }
 
@@ -121,6 +123,18 @@ pub(crate) fn wheel_from(
         radius,
         spin,
     })
+}
+
+/// `--drag-to-weight` and `--cable`, checked.
+pub(crate) fn flight_condition(problem: &Problem, delta: f64, cable: f64) -> Result<(f64, f64)> {
+    if !(delta.is_finite() && delta > 0.0) {
+        bail!("--drag-to-weight: {delta} is out of range; expected D/W > 0");
+    }
+    let unit = problem.system.units.length();
+    if !(cable.is_finite() && cable > 0.0) {
+        bail!("--cable: {cable} is out of range; expected a cable length > 0 {unit}");
+    }
+    Ok((delta, cable))
 }
 
 pub(crate) fn optional_wheel(problem: &Problem, args: &WheelArgs) -> Result<Option<Wheel>> {

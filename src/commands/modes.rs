@@ -1,22 +1,16 @@
 //! `modes`: the roots of both quartics at one flight condition.
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use model::{Mode, Wheel};
 
-use super::{Outcome, emit, load, optional_wheel};
+use super::{Outcome, emit, flight_condition, load, optional_wheel};
 use crate::cli::ModesArgs;
 
 pub fn run(args: ModesArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let wheel = optional_wheel(&problem, &args.wheel)?.unwrap_or_else(Wheel::none);
-    let (delta, cable) = (args.drag_to_weight, args.cable);
-    if !(delta.is_finite() && delta > 0.0) {
-        bail!("--drag-to-weight: {delta} is out of range; expected D/W > 0");
-    }
+    let (delta, cable) = flight_condition(&problem, args.drag_to_weight, args.cable)?;
     let unit = problem.system.units.length();
-    if !(cable.is_finite() && cable > 0.0) {
-        bail!("--cable: {cable} is out of range; expected a cable length > 0 {unit}");
-    }
     let flight = problem.system.flight(delta);
     let mut out = String::new();
     let mass = problem.system.mass(&wheel);

@@ -315,8 +315,18 @@ mod tests {
                 let x = probe(6, seed);
                 let dx = &system.a * &x;
                 // Unknowns of matrix (2): (v, ψ, φ, y′).
-                let z = [x[SWAY_VELOCITY], x[YAW_ANGLE], x[ROLL_ANGLE], x[SWAY_DISPLACEMENT]];
-                let dz = [dx[SWAY_VELOCITY], x[YAW_RATE], x[ROLL_RATE], dx[SWAY_DISPLACEMENT]];
+                let z = [
+                    x[SWAY_VELOCITY],
+                    x[YAW_ANGLE],
+                    x[ROLL_ANGLE],
+                    x[SWAY_DISPLACEMENT],
+                ];
+                let dz = [
+                    dx[SWAY_VELOCITY],
+                    x[YAW_RATE],
+                    x[ROLL_RATE],
+                    dx[SWAY_DISPLACEMENT],
+                ];
                 // Only ψ and φ are of second order.
                 let ddz = [0.0, dx[YAW_RATE], dx[ROLL_RATE], 0.0];
                 let rows = lateral_matrix(&mass, &flight, l).rows;
@@ -350,8 +360,8 @@ mod tests {
                 // force along the cable.
                 let (w, zp) = (f.u0 * theta + tan * u, tan * xp);
                 let dw = f.u0 * q + tan * dx[SURGE_VELOCITY];
-                let tension = -f.sin_gamma * f.xu * u + f.cos_gamma * f.zw * w
-                    - f.cos_gamma * f.x0 * theta;
+                let tension =
+                    -f.sin_gamma * f.xu * u + f.cos_gamma * f.zw * w - f.cos_gamma * f.x0 * theta;
                 // Unknowns of matrix (1): (u, w, ΔT, θ, x′, z′).
                 let z = [u, w, tension, theta, xp, zp];
                 let dz = [dx[SURGE_VELOCITY], dw, 0.0, q, u, tan * u];

@@ -47,6 +47,7 @@ pub mod curves;
 mod diagnosis;
 pub mod front;
 pub mod plot;
+pub mod simulate;
 pub mod table;
 mod text;
 
