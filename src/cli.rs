@@ -23,10 +23,11 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Compute the Pareto front (wheel weight vs spin energy), certified
-    /// over the whole envelope; writes front.json, front.csv, front.svg.
+    /// over the whole envelope; writes front.json, front.csv, front.svg and
+    /// report.html.
     Solve(SolveArgs),
     /// Check one wheel design: each mode's worst-case margin over the
-    /// envelope and where it occurs.
+    /// envelope and where it occurs; writes report.html.
     Check(CheckArgs),
     /// Shortest stable cable vs drag-to-weight ratio, with and without a
     /// wheel (the seed's Figs. 2–6); prints CSV, writes curves.csv and
@@ -74,7 +75,7 @@ pub struct RequiredWheelArgs {
 pub struct SolveArgs {
     /// The problem file (TOML; see problems/ for examples).
     pub problem: PathBuf,
-    /// Folder for front.json, front.csv and front.svg [default: out/<problem file stem>].
+    /// Folder for front.json, front.csv, front.svg and report.html [default: out/<problem file stem>].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Pareto points to report, overriding the file's front.points (2–10000).
@@ -99,6 +100,9 @@ pub struct CheckArgs {
     /// Print JSON: { "lateral": {…}, "longitudinal": {…}, "pass": … }.
     #[arg(long)]
     pub json: bool,
+    /// Folder for report.html [default: out/<problem file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// `curves`.

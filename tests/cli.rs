@@ -134,7 +134,10 @@ fn solve_writes_a_front_that_reads_back_the_same_from_json_and_csv() {
         .collect();
     let mut sorted = names.clone();
     sorted.sort();
-    assert_eq!(sorted, ["front.csv", "front.json", "front.svg"]);
+    assert_eq!(
+        sorted,
+        ["front.csv", "front.json", "front.svg", "report.html"]
+    );
 }
 
 #[test]
@@ -396,6 +399,8 @@ fn bad_input_exits_2_names_the_key_and_writes_nothing() {
                 "3",
                 "--spin",
                 "60",
+                "--out",
+                out_dir.to_str().unwrap(),
             ],
         ] {
             let out = run(&args);
@@ -456,6 +461,8 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
     assert!(worst_lateral(&problem, &design(400.0)) < 0.01);
     assert!(worst_lateral(&problem, &design(10.0)) < 0.01);
 
+    let dir = scratch("check");
+    let out = dir.to_str().unwrap();
     let good = run(&[
         "check",
         EXAMPLE,
@@ -466,6 +473,8 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         "--spin",
         "100",
         "--json",
+        "--out",
+        out,
     ]);
     assert_eq!(good.status.code(), Some(0), "{}", stderr(&good));
     let doc: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
@@ -483,6 +492,8 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         "--spin",
         "400",
         "--json",
+        "--out",
+        out,
     ]);
     assert_eq!(fast.status.code(), Some(1));
     let doc: serde_json::Value = serde_json::from_slice(&fast.stdout).unwrap();
@@ -499,8 +510,14 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         "3",
         "--spin",
         "400",
+        "--out",
+        out,
     ]);
     assert!(stdout(&text).contains("FAIL"));
+    // The failing design's page says so, with its margins and figures.
+    let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(page.contains("The design FAILS"));
+    assert_eq!(page.matches("<svg class=\"heat\"").count(), 2);
 }
 
 #[test]

@@ -21,7 +21,14 @@ pub fn run(args: SimulateArgs) -> Result<Outcome> {
             );
         }
     }
-    let simulation = Simulation::new(&problem.system, wheel.as_ref(), delta, cable, args.duration);
+    let simulation = Simulation::new(
+        &problem.system,
+        wheel.as_ref(),
+        delta,
+        cable,
+        args.duration,
+        report::simulate::MAX_STEPS,
+    );
     let csv = simulate_csv(&simulation);
     let svg = simulate_svg(&simulation, &problem.name, report::simulate::FIGURE_SIZE)?;
     let dir = out_dir(&args.out, &args.problem);

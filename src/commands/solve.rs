@@ -1,4 +1,5 @@
-//! `solve`: the Pareto front, written as front.json, front.csv and front.svg.
+//! `solve`: the Pareto front, written as front.json, front.csv and front.svg,
+//! and the page report.html.
 
 use anyhow::{Context, Result, bail};
 use optimizer::{SolveSettings, Status};
@@ -38,6 +39,11 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
         (
             "front.svg",
             report::plot::front_svg(&problem, &solution)?.into_bytes(),
+        ),
+        (
+            "report.html",
+            report::html::report_html(&report::html::from_solution(&problem, &solution))?
+                .into_bytes(),
         ),
     ];
     let written = write_outputs(&dir, files)?;

@@ -46,6 +46,7 @@ pub mod check;
 pub mod curves;
 mod diagnosis;
 pub mod front;
+pub mod html;
 pub mod plot;
 pub mod simulate;
 pub mod table;

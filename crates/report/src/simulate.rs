@@ -33,9 +33,10 @@ pub const FIGURE_SIZE: (u32, u32) = (1200, 900);
 /// Samples per period of the fastest oscillatory mode, so that the curves
 /// follow it; the sample values are exact whatever the step.
 const SAMPLES_PER_FASTEST_PERIOD: f64 = 20.0;
-/// Fewest and most samples of a run.
+/// Fewest samples of a run.
 const MIN_STEPS: usize = 400;
-const MAX_STEPS: usize = 20_000;
+/// Most samples of a run written to `simulate.csv`.
+pub const MAX_STEPS: usize = 20_000;
 
 /// One integrated motion: a wheel (or none) and its states over time.
 #[derive(Debug, Clone, PartialEq)]
@@ -111,13 +112,14 @@ pub fn default_duration(roots: &[&[Root]]) -> f64 {
 impl Simulation {
     /// The response at δ = `drag_to_weight` on a cable of `cable_length`
     /// to the gust, for `wheel` and the box alone, over `duration` seconds
-    /// ([`default_duration`] when `None`).
+    /// ([`default_duration`] when `None`), in at most `max_steps` steps.
     pub fn new(
         system: &SlungLoad,
         wheel: Option<&Wheel>,
         drag_to_weight: f64,
         cable_length: f64,
         duration: Option<f64>,
+        max_steps: usize,
     ) -> Simulation {
         let flight = system.flight(drag_to_weight);
         let wheels: Vec<Wheel> = match wheel {
@@ -143,7 +145,7 @@ impl Simulation {
             .flat_map(|roots| roots.iter().filter_map(|root| root.period))
             .fold(f64::INFINITY, f64::min);
         let steps = ((duration / shortest_period * SAMPLES_PER_FASTEST_PERIOD).ceil() as usize)
-            .clamp(MIN_STEPS, MAX_STEPS);
+            .clamp(MIN_STEPS.min(max_steps), max_steps);
         let step = duration / steps as f64;
         let initial = gust(flight.u0);
         let runs = models
@@ -173,10 +175,22 @@ impl Simulation {
     pub fn duration(&self) -> f64 {
         self.time(self.runs[0].states.len() - 1)
     }
+
+    /// `(time, value)` of state `state` of run `run`, in its display unit.
+    pub(crate) fn series(&self, run: usize, state: usize) -> Vec<(f64, f64)> {
+        let quantity = model::state_space::LATERAL_STATES[state].quantity;
+        let (_, factor) = display_unit(self.units, quantity);
+        self.runs[run]
+            .states
+            .iter()
+            .enumerate()
+            .map(|(k, x)| (self.time(k), x[state] * factor))
+            .collect()
+    }
 }
 
 /// The unit a quantity is written in, and the factor from the model's.
-fn display_unit(units: Units, quantity: Quantity) -> (&'static str, f64) {
+pub(crate) fn display_unit(units: Units, quantity: Quantity) -> (&'static str, f64) {
     match quantity {
         Quantity::Length => (units.length(), 1.0),
         Quantity::Speed => (units.speed(), 1.0),
@@ -219,13 +233,13 @@ pub fn simulate_csv(simulation: &Simulation) -> Vec<u8> {
 
 /// The states each figure shows, one panel row each: what an observer
 /// sees of the load.
-const PLOTTED: [usize; 3] = [
+pub(crate) const PLOTTED: [usize; 3] = [
     model::state_space::lateral::SWAY_DISPLACEMENT,
     model::state_space::lateral::YAW_ANGLE,
     model::state_space::lateral::ROLL_ANGLE,
 ];
 
-fn run_title(units: Units, run: &Run) -> String {
+pub(crate) fn run_title(units: Units, run: &Run) -> String {
     let root = run.slowest();
     let behaviour = if root.value.re < 0.0 {
         format!("decays, slowest Re λ {} 1/s", prose(root.value.re))
@@ -270,13 +284,8 @@ pub fn simulate_svg(
             let (row, column) = (k / simulation.runs.len(), k % simulation.runs.len());
             let run = &simulation.runs[column];
             let state = model::state_space::LATERAL_STATES[PLOTTED[row]];
-            let (unit, factor) = display_unit(units, state.quantity);
-            let values: Vec<(f64, f64)> = run
-                .states
-                .iter()
-                .enumerate()
-                .map(|(i, x)| (simulation.time(i), x[PLOTTED[row]] * factor))
-                .collect();
+            let (unit, _) = display_unit(units, state.quantity);
+            let values = simulation.series(column, PLOTTED[row]);
             let lowest = values.iter().map(|v| v.1).fold(f64::INFINITY, f64::min);
             let highest = values.iter().map(|v| v.1).fold(f64::NEG_INFINITY, f64::max);
             let mut chart = ChartBuilder::on(panel);
@@ -297,6 +306,7 @@ pub fn simulate_svg(
                     state.name.replace('_', " "),
                     state.symbol
                 ))
+                .max_light_lines(1)
                 .x_label_formatter(&|t| significant(*t, 3))
                 .y_label_formatter(&|v| significant(*v, 3))
                 .axis_desc_style((FONT, LABEL_SIZE - 2))

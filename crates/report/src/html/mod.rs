@@ -1,0 +1,232 @@
+//! `report.html`: one self-contained page for people to look at. Inline
+//! SVG drawn here, inline CSS and a few lines of hand-written JavaScript;
+//! nothing is fetched, so it opens straight from the file system.
+//!
+//! It shows the problem with its units, the Pareto front (hovering over a
+//! point previews its design, clicking selects it), and for the selected
+//! design each required margin as a heat map over D/W × cable length with
+//! the worst point marked, the roots of both quartics against spin at the
+//! worst flight condition, and the response to a side gust with and
+//! without the wheel ([`crate::simulate`]). An infeasible problem shows
+//! its diagnosis and the shortest stable cable against D/W instead.
+//!
+//! Every front point is an SVG element with `data-point="N"`, N counted
+//! from 1 in `front.json`'s order; its design is the element with
+//! `data-design="N"`.
+//!
+//! The page is built from a [`ReportInput`] of its own, filled from the
+//! solver's types by [`from_solution`] (or [`from_check`] for one design)
+//! and nowhere else, so a change in the solver's types touches one function.
+//!
+//! Cost: the figures of the first [`DETAILED_DESIGNS`] designs chosen
+//! evenly along the front are drawn (the others show their numbers and
+//! point to those), each heat map on [`HEAT_MAP_GRID`] cells and each
+//! root locus at [`LOCUS_SPINS`] spins, each gust response in
+//! [`RESPONSE_STEPS`] steps.
+
+mod figures;
+mod page;
+mod svg;
+
+use model::{Mode, Wheel};
+use optimizer::check::CheckReport;
+use optimizer::envelope::EnvelopePoint;
+use optimizer::problem::Problem;
+use optimizer::{Solution, Status};
+use stability::MarginKind;
+
+pub use figures::{DETAILED_DESIGNS, HEAT_MAP_GRID, LOCUS_SPINS, RESPONSE_STEPS};
+pub use page::report_html;
+
+use crate::diagnosis::diagnosis_message;
+
+/// Everything the page shows, in the problem's units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportInput<'a> {
+    /// The problem: summary, envelope, requirements' context.
+    pub problem: &'a Problem,
+    /// What the run found.
+    pub outcome: Outcome,
+    /// The designs, in `front.json`'s order (one for a check).
+    pub designs: Vec<Design>,
+    /// The margins each mode must keep, drawn as heat maps.
+    pub requirements: Vec<Requirement>,
+    /// Wall time and margin evaluations of the solver, when it ran.
+    pub solver: Option<(f64, u64)>,
+}
+
+/// How the run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// A Pareto front.
+    Front,
+    /// No allowed design works: why, and the best wheel tried.
+    Infeasible {
+        /// The diagnosis in words.
+        message: String,
+        /// The wheel that came closest.
+        best_wheel: Wheel,
+    },
+    /// One design checked, and whether it passes.
+    Check {
+        /// Both modes meet their requirements everywhere.
+        pass: bool,
+    },
+}
+
+/// One design and what is known about it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// The wheel.
+    pub wheel: Wheel,
+    /// `W1`.
+    pub wheel_weight: f64,
+    /// `H = C1 ω1`.
+    pub angular_momentum: f64,
+    /// `E = ½ C1 ω1²`.
+    pub spin_energy: f64,
+    /// Each mode's margins, lateral first.
+    pub modes: Vec<ModeSummary>,
+    /// Names of the constraints that hold with equality.
+    pub active: Vec<&'static str>,
+}
+
+impl Design {
+    /// The summary of `mode`, if known.
+    pub fn mode(&self, mode: Mode) -> Option<&ModeSummary> {
+        self.modes.iter().find(|summary| summary.mode == mode)
+    }
+}
+
+/// One mode's worst cases over the envelope and, where a proof ran, its bound.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeSummary {
+    /// Which mode.
+    pub mode: Mode,
+    /// Worst values found, the first one the mode's headline margin.
+    pub margins: Vec<WorstMargin>,
+    /// A proven lower bound, when one was computed.
+    pub proof: Option<Proof>,
+}
+
+/// A margin's worst value over the envelope and where it occurs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WorstMargin {
+    /// Which margin.
+    pub kind: MarginKind,
+    /// Its worst value and where.
+    pub worst: EnvelopePoint,
+}
+
+/// A rigorous lower bound of a margin over the whole envelope.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Proof {
+    /// How it was proven.
+    pub method: String,
+    /// The bound.
+    pub lower_bound: f64,
+    /// Boxes the envelope was cut into.
+    pub boxes: u64,
+}
+
+/// A margin a mode must keep everywhere in the envelope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Requirement {
+    /// Which mode.
+    pub mode: Mode,
+    /// Which margin.
+    pub kind: MarginKind,
+    /// Its least acceptable value.
+    pub threshold: f64,
+}
+
+fn requirements(problem: &Problem) -> Vec<Requirement> {
+    Mode::ALL
+        .iter()
+        .map(|&mode| {
+            let required = problem.stability.of(mode);
+            Requirement {
+                mode,
+                kind: required.kind(),
+                threshold: required.threshold(),
+            }
+        })
+        .collect()
+}
+
+/// The page's input from a solve: the one place that reads the solver's
+/// [`Solution`] and [`optimizer::FrontPoint`].
+pub fn from_solution<'a>(problem: &'a Problem, solution: &Solution) -> ReportInput<'a> {
+    let outcome = match &solution.status {
+        Status::Optimal => Outcome::Front,
+        Status::Infeasible(diagnosis) => Outcome::Infeasible {
+            message: diagnosis_message(problem, diagnosis),
+            best_wheel: diagnosis.best_wheel,
+        },
+    };
+    let designs = solution
+        .points
+        .iter()
+        .map(|point| Design {
+            wheel: point.wheel,
+            wheel_weight: point.wheel_weight,
+            angular_momentum: point.angular_momentum,
+            spin_energy: point.spin_energy,
+            modes: Mode::ALL
+                .iter()
+                .map(|&mode| ModeSummary {
+                    mode,
+                    margins: vec![WorstMargin {
+                        kind: MarginKind::Hurwitz,
+                        worst: point.certificate.of(mode),
+                    }],
+                    proof: None,
+                })
+                .collect(),
+            active: point.active.iter().map(|active| active.name()).collect(),
+        })
+        .collect();
+    ReportInput {
+        problem,
+        outcome,
+        designs,
+        requirements: requirements(problem),
+        solver: Some((solution.seconds, solution.margin_evaluations)),
+    }
+}
+
+/// The page's input from `check`: one design and its verdict.
+pub fn from_check<'a>(
+    problem: &'a Problem,
+    wheel: &Wheel,
+    report: &CheckReport,
+) -> ReportInput<'a> {
+    let mass = problem.system.mass(wheel);
+    let modes = [&report.lateral, &report.longitudinal]
+        .iter()
+        .map(|check| ModeSummary {
+            mode: check.mode,
+            margins: vec![WorstMargin {
+                kind: check.required.kind(),
+                worst: check.worst,
+            }],
+            proof: None,
+        })
+        .collect();
+    ReportInput {
+        problem,
+        outcome: Outcome::Check {
+            pass: report.pass(),
+        },
+        designs: vec![Design {
+            wheel: *wheel,
+            wheel_weight: wheel.fraction * problem.system.load.weight,
+            angular_momentum: mass.h,
+            spin_energy: mass.spin_energy(),
+            modes,
+            active: Vec::new(),
+        }],
+        requirements: requirements(problem),
+        solver: None,
+    }
+}
