@@ -382,3 +382,57 @@ pub fn simulate_summary(simulation: &Simulation) -> String {
     );
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use model::WheelShape;
+    use nalgebra::Complex;
+
+    fn root(re: f64, im: f64) -> Root {
+        Root::new(Complex::new(re, im))
+    }
+
+    #[test]
+    fn the_default_duration_is_six_longest_periods_capped() {
+        let roots = [root(-0.1, 0.5), root(-0.1, -0.5), root(-1.0, 2.0)];
+        let period = std::f64::consts::TAU / 0.5;
+        assert!((default_duration(&[&roots]) - 6.0 * period).abs() < 1e-12);
+        let slow = [root(-0.01, 0.001)];
+        assert_eq!(default_duration(&[&roots, &slow]), MAX_DEFAULT_DURATION);
+        // No oscillation: six time constants of the slowest real root.
+        let real = [root(-0.5, 0.0), root(-2.0, 0.0)];
+        assert!((default_duration(&[&real]) - 12.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn csv_has_time_then_every_state_with_units_and_the_box_alone_after() {
+        let system = SlungLoad::seed_container();
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: 0.05,
+            radius: 3.0,
+            spin: 60.0,
+        };
+        let simulation = Simulation::new(&system, Some(&wheel), 0.05, 90.0, Some(30.0), 500);
+        let csv = String::from_utf8(simulate_csv(&simulation)).unwrap();
+        let mut lines = csv.lines();
+        assert_eq!(
+            lines.next().unwrap(),
+            "time [s],sway_velocity [ft/s],yaw_angle [deg],yaw_rate [deg/s],roll_angle [deg],\
+             roll_rate [deg/s],sway_displacement [ft],no_wheel_sway_velocity [ft/s],\
+             no_wheel_yaw_angle [deg],no_wheel_yaw_rate [deg/s],no_wheel_roll_angle [deg],\
+             no_wheel_roll_rate [deg/s],no_wheel_sway_displacement [ft]"
+        );
+        // At least MIN_STEPS steps, at most the 500 asked for.
+        let rows = simulation.runs[0].states.len();
+        assert!((MIN_STEPS + 1..=501).contains(&rows), "{rows}");
+        assert_eq!(lines.count(), rows);
+        assert!((simulation.duration() - 30.0).abs() < 1e-12);
+        // The box alone has no wheel to tip roll, which stays at rest.
+        let bare = &simulation.runs[1];
+        assert!(bare.states.iter().all(|x| x[3] == 0.0 && x[4] == 0.0));
+        let svg = simulate_svg(&simulation, "test", FIGURE_SIZE).unwrap();
+        assert!(svg.contains("box alone") && svg.contains("wheel W1/W 0.05"));
+    }
+}

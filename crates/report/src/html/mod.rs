@@ -230,3 +230,103 @@ pub fn from_check<'a>(
         solver: None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::{container, container_si, infeasible, longitudinal_diagnosis, optimal};
+
+    #[test]
+    fn the_adapter_keeps_the_front_order_and_the_certificates() {
+        let problem = container();
+        let solution = optimal(&problem);
+        let input = from_solution(&problem, &solution);
+        assert_eq!(input.outcome, Outcome::Front);
+        assert_eq!(input.designs.len(), solution.points.len());
+        for (design, point) in input.designs.iter().zip(&solution.points) {
+            assert_eq!(design.wheel, point.wheel);
+            for mode in Mode::ALL {
+                let summary = design.mode(mode).unwrap();
+                assert_eq!(summary.margins[0].worst, point.certificate.of(mode));
+                assert_eq!(summary.margins[0].kind, MarginKind::Hurwitz);
+            }
+            let names: Vec<&str> = point.active.iter().map(|a| a.name()).collect();
+            assert_eq!(design.active, names);
+        }
+        assert_eq!(
+            input.requirements[0],
+            Requirement {
+                mode: Mode::Lateral,
+                kind: MarginKind::Hurwitz,
+                threshold: 0.01
+            }
+        );
+    }
+
+    #[test]
+    fn every_point_carries_its_number_from_one_and_its_design_panel() {
+        let problem = container();
+        let page = report_html(&from_solution(&problem, &optimal(&problem))).unwrap();
+        for n in 1..=3 {
+            assert_eq!(page.matches(&format!("data-point=\"{n}\"")).count(), 1);
+            assert_eq!(page.matches(&format!("data-design=\"{n}\"")).count(), 1);
+        }
+        assert!(!page.contains("data-point=\"0\"") && !page.contains("data-point=\"4\""));
+        // Three designs, all detailed: two heat maps and two loci each.
+        assert_eq!(page.matches("<svg class=\"heat\"").count(), 6);
+        assert_eq!(page.matches("<svg class=\"locus\"").count(), 6);
+        for text in [
+            "wheel weight W1 [lbf]",
+            "spin energy E [ft·lbf]",
+            "cable length [ft]",
+        ] {
+            assert!(page.contains(text), "{text} missing");
+        }
+        assert!(!page.contains("http"), "nothing that looks like an address");
+    }
+
+    #[test]
+    fn large_fronts_draw_figures_for_a_few_designs_only() {
+        let problem = container_si();
+        let mut solution = optimal(&problem);
+        let first = solution.points[0].clone();
+        solution.points = vec![first; 11];
+        let page = report_html(&from_solution(&problem, &solution)).unwrap();
+        assert_eq!(page.matches("data-point=").count(), 11);
+        assert_eq!(
+            page.matches("class=\"point detailed\"").count(),
+            DETAILED_DESIGNS
+        );
+        assert_eq!(
+            page.matches("<svg class=\"heat\"").count(),
+            2 * DETAILED_DESIGNS
+        );
+        assert_eq!(figures::detailed(11), [0, 5, 10]);
+        assert!(page.contains("cable length [m]"));
+    }
+
+    #[test]
+    fn an_infeasible_page_shows_the_diagnosis_and_the_shortest_cables() {
+        let problem = container();
+        let solution = infeasible(longitudinal_diagnosis());
+        let page = report_html(&from_solution(&problem, &solution)).unwrap();
+        assert!(page.contains("Infeasible"));
+        assert!(page.contains("the longitudinal mode cannot be stabilised"));
+        assert!(page.contains("shortest stable cable [ft]"));
+        assert!(page.contains("the best wheel tried"));
+        assert!(!page.contains("data-point="));
+        assert!(
+            !page.contains("http"),
+            "the inlined plot lost its namespace"
+        );
+    }
+
+    #[test]
+    fn markup_in_the_problem_name_is_escaped() {
+        let mut problem = container();
+        problem.name = "box <b>&</b>".to_owned();
+        let page = report_html(&from_solution(&problem, &optimal(&problem))).unwrap();
+        assert!(page.contains("box &lt;b&gt;&amp;&lt;/b&gt;"));
+        assert!(!page.contains("<b>&</b>"));
+    }
+}

@@ -212,7 +212,8 @@ mod tests {
         let ticks = axis.ticks();
         assert!(ticks.len() >= 3 && ticks.len() <= 8, "{ticks:?}");
         assert!(ticks.iter().all(|t| (0.03..=0.1 + 1e-12).contains(t)));
-        assert!((ticks[1] - ticks[0] - 0.01).abs() < 1e-12, "{ticks:?}");
+        assert_eq!(ticks.len(), 4, "steps of 0.02 from 0.04: {ticks:?}");
+        assert!((ticks[1] - ticks[0] - 0.02).abs() < 1e-12, "{ticks:?}");
         assert_eq!(axis.at(0.03), 0.0);
         assert!((axis.at(0.1) - 100.0).abs() < 1e-12);
     }
