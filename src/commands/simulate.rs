@@ -14,12 +14,10 @@ pub fn run(args: SimulateArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
     let (delta, cable) = flight_condition(&problem, args.drag_to_weight, args.cable)?;
-    if let Some(duration) = args.duration {
-        if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-            bail!(
-                "--duration: {duration} is out of range; expected a time in (0, {MAX_DURATION}] s"
-            );
-        }
+    if let Some(duration) = args.duration
+        && !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION)
+    {
+        bail!("--duration: {duration} is out of range; expected a time in (0, {MAX_DURATION}] s");
     }
     let simulation = Simulation::new(
         &problem.system,

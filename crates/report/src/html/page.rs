@@ -101,7 +101,7 @@ pub fn report_html(input: &ReportInput) -> Result<String, ReportError> {
             }
         }
     }
-    let _ = write!(html, "<script>{SCRIPT}</script></body></html>\n");
+    let _ = writeln!(html, "<script>{SCRIPT}</script></body></html>");
     Ok(html)
 }
 
