@@ -209,7 +209,7 @@ mod tests {
     use nalgebra::Complex;
     use stability::Poly;
 
-    /// The seed's box, and a heavier SI box with its own radii of gyration
+    /// The paper's 8 × 8 × 20 ft box, and a heavier SI box with its own radii of gyration
     /// and a weaker side force, so that nothing here is tuned to one case.
     fn systems() -> [SlungLoad; 2] {
         [
@@ -290,8 +290,8 @@ mod tests {
     }
 
     /// A state with every component of order one in its own unit.
-    fn probe(n: usize, seed: usize) -> DVector<f64> {
-        DVector::from_fn(n, |i, _| ((seed * 7 + i * 13) % 11) as f64 / 5.0 - 1.0)
+    fn probe(n: usize, variant: usize) -> DVector<f64> {
+        DVector::from_fn(n, |i, _| ((variant * 7 + i * 13) % 11) as f64 / 5.0 - 1.0)
     }
 
     /// The largest term of each row, to judge its residual against.
@@ -311,8 +311,8 @@ mod tests {
         use lateral::*;
         for (mass, flight, l) in cases() {
             let system = StateSpace::lateral(&mass, &flight, l);
-            for seed in 0..4 {
-                let x = probe(6, seed);
+            for variant in 0..4 {
+                let x = probe(6, variant);
                 let dx = &system.a * &x;
                 // Unknowns of matrix (2): (v, ψ, φ, y′).
                 let z = [
@@ -346,8 +346,8 @@ mod tests {
             let system = StateSpace::longitudinal(&mass, &flight, l);
             let f = &flight;
             let tan = f.sin_gamma / f.cos_gamma;
-            for seed in 0..4 {
-                let x = probe(4, seed);
+            for variant in 0..4 {
+                let x = probe(4, variant);
                 let dx = &system.a * &x;
                 let (xp, u, theta, q) = (
                     x[SURGE_DISPLACEMENT],
