@@ -14,7 +14,7 @@ use common::{command, root, scratch, stderr};
 
 const EXAMPLE: &str = "problems/container-8x8x20.toml";
 const EXAMPLE_SI: &str = "problems/container-si.toml";
-const FRONT: [&str; 3] = ["front.csv", "front.json", "front.svg"];
+const FRONT: [&str; 4] = ["front.csv", "front.json", "front.svg", "report.html"];
 const INJECT: &str = report::atomic::INJECT_WRITE_FAILURE;
 
 fn run(args: &[&str], inject_write_failure: bool) -> Output {
