@@ -9,6 +9,8 @@ use optimizer::problem::Problem;
 use stability::Root;
 
 use super::svg::{Axis, Frame, escape, pixel};
+use optimizer::margins::DesignMargins;
+
 use super::{Design, ReportInput, Requirement};
 use crate::ReportError;
 use crate::curves::{CurveRow, curves_svg};
@@ -159,21 +161,22 @@ pub(crate) fn heat_map(problem: &Problem, design: &Design, requirement: &Require
     let envelope = &problem.envelope;
     let (d, l) = (&envelope.drag_to_weight, &envelope.cable_length);
     let (n, m) = HEAT_MAP_GRID;
-    let mass = problem.system.mass(&design.wheel);
+    let (mode, required) = (requirement.mode, requirement.required);
+    let margins = DesignMargins::new(&problem.system, &design.wheel);
     let cell =
         |lo: f64, hi: f64, count: usize, k: usize| lo + (hi - lo) * (k as f64 + 0.5) / count as f64;
     let mut values = Vec::with_capacity(n * m);
     for i in 0..n {
-        let flight = problem.system.flight(cell(d.lo, d.hi, n, i));
+        let flight = margins.flight(cell(d.lo, d.hi, n, i));
         for j in 0..m {
-            let quartic = model::quartic(requirement.mode, &mass, &flight, cell(l.lo, l.hi, m, j));
-            values.push(requirement.kind.evaluate(&quartic));
+            let quartic = margins.quartic(mode, &flight, cell(l.lo, l.hi, m, j));
+            values.push(margins.margin_of(required.kind, &quartic));
         }
     }
     let passing = values
         .iter()
         .copied()
-        .filter(|v| *v >= requirement.threshold);
+        .filter(|v| v.is_finite() && required.met_by(*v));
     let lowest = passing.clone().fold(f64::INFINITY, f64::min);
     let highest = passing.fold(f64::NEG_INFINITY, f64::max);
 
@@ -185,12 +188,17 @@ pub(crate) fn heat_map(problem: &Problem, design: &Design, requirement: &Require
         x: Axis::linear(d.lo, d.hi, left, right),
         y: Axis::linear(l.lo, l.hi, bottom, top),
     };
-    let unit = requirement.kind.unit();
+    let unit = required.kind.unit();
     let title = format!(
-        "{} {} margin, required ≥ {}{}",
-        requirement.mode.name(),
-        requirement.kind.name(),
-        prose(requirement.threshold),
+        "{} {}, required {} {}{}",
+        mode.name(),
+        required.kind.name(),
+        if required.kind.larger_is_better() {
+            "≥"
+        } else {
+            "≤"
+        },
+        prose(required.value),
         if unit.is_empty() {
             String::new()
         } else {
@@ -210,12 +218,18 @@ pub(crate) fn heat_map(problem: &Problem, design: &Design, requirement: &Require
         let (x, width) = (column_edge(i), column_edge(i + 1) - column_edge(i));
         for j in 0..m {
             let value = values[i * m + j];
-            let fill = if value == f64::NEG_INFINITY {
+            // Light is better: high margins, short half times.
+            let better = if required.kind.larger_is_better() {
+                (value - lowest) / (highest - lowest)
+            } else {
+                (highest - value) / (highest - lowest)
+            };
+            let fill = if !value.is_finite() {
                 UNSTABLE.to_owned()
-            } else if value < requirement.threshold {
+            } else if !required.met_by(value) {
                 FAILING.to_owned()
             } else if highest > lowest {
-                palette((value - lowest) / (highest - lowest))
+                palette(better)
             } else {
                 palette(0.5)
             };
@@ -227,8 +241,8 @@ pub(crate) fn heat_map(problem: &Problem, design: &Design, requirement: &Require
         }
     }
     let worst = design
-        .mode(requirement.mode)
-        .and_then(|summary| summary.margins.iter().find(|m| m.kind == requirement.kind));
+        .mode(mode)
+        .and_then(|summary| summary.margins.iter().find(|m| m.kind == required.kind));
     if let Some(worst) = worst {
         let (x, y) = frame.at(worst.worst.drag_to_weight, worst.worst.cable_length);
         let _ = write!(
@@ -245,15 +259,20 @@ pub(crate) fn heat_map(problem: &Problem, design: &Design, requirement: &Require
             units.length()
         );
     }
+    let (worst_value, best_value) = if required.kind.larger_is_better() {
+        (lowest, highest)
+    } else {
+        (highest, lowest)
+    };
     let legend = if lowest <= highest {
         format!(
-            "colour from dark {} to light {}; red: below the requirement; \
+            "colour from worst {} (dark) to best {} (light); red: misses the requirement; \
              ring: the worst point found",
-            significant(lowest, 3),
-            significant(highest, 3)
+            significant(worst_value, 3),
+            significant(best_value, 3)
         )
     } else {
-        "red: below the requirement everywhere".to_owned()
+        "red: misses the requirement everywhere".to_owned()
     };
     captioned(svg, &legend)
 }

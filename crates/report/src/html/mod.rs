@@ -32,8 +32,8 @@ use model::{Mode, Wheel};
 use optimizer::check::CheckReport;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
-use optimizer::{Solution, Status};
-use stability::MarginKind;
+use optimizer::requirement::Kind;
+use optimizer::{ModeReport, Solution, Status};
 
 pub use figures::{DETAILED_DESIGNS, HEAT_MAP_GRID, LOCUS_SPINS, RESPONSE_STEPS};
 pub use page::report_html;
@@ -98,33 +98,34 @@ impl Design {
     }
 }
 
-/// One mode's worst cases over the envelope and, where a proof ran, its bound.
+/// One mode's worst cases over the envelope, each with its proof where one ran.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeSummary {
     /// Which mode.
     pub mode: Mode,
-    /// Worst values found, the first one the mode's headline margin.
+    /// Worst values found, the first one the mode's headline margin (`η`).
     pub margins: Vec<WorstMargin>,
-    /// A proven lower bound, when one was computed.
-    pub proof: Option<Proof>,
 }
 
-/// A margin's worst value over the envelope and where it occurs.
+/// A margin's sampled worst value over the envelope, where it occurs, and
+/// the proven bound when the margin was required and proven.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorstMargin {
     /// Which margin.
-    pub kind: MarginKind,
+    pub kind: Kind,
     /// Its worst value and where.
     pub worst: EnvelopePoint,
+    /// The proof, if one ran and held.
+    pub proof: Option<Proof>,
 }
 
-/// A rigorous lower bound of a margin over the whole envelope.
-#[derive(Debug, Clone, PartialEq)]
+/// A rigorous bound of a margin over the whole continuous envelope.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Proof {
     /// How it was proven.
-    pub method: String,
-    /// The bound.
-    pub lower_bound: f64,
+    pub method: &'static str,
+    /// The bound: a lower bound, or for `half_time` an upper bound.
+    pub bound: f64,
     /// Boxes the envelope was cut into.
     pub boxes: u64,
 }
@@ -134,24 +135,44 @@ pub struct Proof {
 pub struct Requirement {
     /// Which mode.
     pub mode: Mode,
-    /// Which margin.
-    pub kind: MarginKind,
-    /// Its least acceptable value.
-    pub threshold: f64,
+    /// The kind and its bound.
+    pub required: optimizer::requirement::Requirement,
 }
 
 fn requirements(problem: &Problem) -> Vec<Requirement> {
     Mode::ALL
         .iter()
-        .map(|&mode| {
-            let required = problem.stability.of(mode);
-            Requirement {
-                mode,
-                kind: required.kind(),
-                threshold: required.threshold(),
-            }
+        .flat_map(|&mode| {
+            problem
+                .stability
+                .of(mode)
+                .list
+                .iter()
+                .map(move |&required| Requirement { mode, required })
         })
         .collect()
+}
+
+/// Every kind's worst case of one mode, with the proofs.
+fn mode_summary(report: &ModeReport) -> ModeSummary {
+    ModeSummary {
+        mode: report.mode,
+        margins: Kind::ALL
+            .iter()
+            .map(|&kind| WorstMargin {
+                kind,
+                worst: report.worst(kind),
+                proof: report
+                    .check_of(kind)
+                    .and_then(|check| check.proof())
+                    .map(|proof| Proof {
+                        method: proof.method,
+                        bound: proof.bound,
+                        boxes: proof.boxes,
+                    }),
+            })
+            .collect(),
+    }
 }
 
 /// The page's input from a solve: the one place that reads the solver's
@@ -174,14 +195,7 @@ pub fn from_solution<'a>(problem: &'a Problem, solution: &Solution) -> ReportInp
             spin_energy: point.spin_energy,
             modes: Mode::ALL
                 .iter()
-                .map(|&mode| ModeSummary {
-                    mode,
-                    margins: vec![WorstMargin {
-                        kind: MarginKind::Hurwitz,
-                        worst: point.certificate.of(mode),
-                    }],
-                    proof: None,
-                })
+                .map(|&mode| mode_summary(point.mode(mode)))
                 .collect(),
             active: point.active.iter().map(|active| active.name()).collect(),
         })
@@ -191,7 +205,7 @@ pub fn from_solution<'a>(problem: &'a Problem, solution: &Solution) -> ReportInp
         outcome,
         designs,
         requirements: requirements(problem),
-        solver: Some((solution.seconds, solution.margin_evaluations)),
+        solver: Some((solution.info.seconds, solution.info.margin_evaluations)),
     }
 }
 
@@ -203,15 +217,8 @@ pub fn from_check<'a>(
 ) -> ReportInput<'a> {
     let mass = problem.system.mass(wheel);
     let modes = [&report.lateral, &report.longitudinal]
-        .iter()
-        .map(|check| ModeSummary {
-            mode: check.mode,
-            margins: vec![WorstMargin {
-                kind: check.required.kind(),
-                worst: check.worst,
-            }],
-            proof: None,
-        })
+        .into_iter()
+        .map(mode_summary)
         .collect();
     ReportInput {
         problem,

@@ -137,11 +137,17 @@ fn range(lo: f64, hi: f64, unit: &str) -> String {
 }
 
 fn requirement_text(requirement: &Requirement) -> String {
-    let unit = requirement.kind.unit();
+    let kind = requirement.required.kind;
+    let unit = kind.unit();
     format!(
-        "{} ≥ {}{}",
-        requirement.kind.name(),
-        prose(requirement.threshold),
+        "{} {} {}{}",
+        kind.name(),
+        if kind.larger_is_better() {
+            "≥"
+        } else {
+            "≤"
+        },
+        prose(requirement.required.value),
         if unit.is_empty() {
             String::new()
         } else {
@@ -253,39 +259,49 @@ fn problem_summary(input: &ReportInput) -> String {
     out
 }
 
-/// One mode's rows of a design's margin table: each worst margin, where it
-/// occurs, what is required, and the proof's bound when one ran. The place
-/// to show further per-mode results.
+/// One mode's rows of a design's margin table: each margin's sampled
+/// worst case and where, what is required, and the proof's bound where one
+/// ran. The place to show further per-mode results.
 fn mode_rows(input: &ReportInput, summary: &ModeSummary) -> String {
     let ft = input.problem.system.units.length();
     let mut out = String::new();
-    let proof = summary.proof.as_ref().map_or_else(
-        || "sampled (no proof)".to_owned(),
-        |proof| {
-            format!(
-                "{}: ≥ {} over {} boxes",
-                escape(&proof.method),
-                significant(proof.lower_bound, 4),
-                proof.boxes
-            )
-        },
-    );
     for margin in &summary.margins {
         let requirement = input
             .requirements
             .iter()
-            .find(|r| r.mode == summary.mode && r.kind == margin.kind);
-        let verdict = match requirement {
-            Some(r) if margin.worst.value >= r.threshold => {
-                format!("{} <span class=\"pass\">pass</span>", requirement_text(r))
+            .find(|r| r.mode == summary.mode && r.required.kind == margin.kind);
+        let verdict = match (requirement, &margin.proof) {
+            (Some(r), Some(_)) => {
+                format!("{} <span class=\"pass\">proven</span>", requirement_text(r))
             }
-            Some(r) => format!("{} <span class=\"fail\">FAIL</span>", requirement_text(r)),
-            None => "—".to_owned(),
+            (Some(r), None) if r.required.met_by(margin.worst.value) => format!(
+                "{} <span class=\"fail\">not proven</span>",
+                requirement_text(r)
+            ),
+            (Some(r), None) => format!("{} <span class=\"fail\">FAIL</span>", requirement_text(r)),
+            (None, _) => "—".to_owned(),
         };
+        let bound = margin.proof.map_or_else(
+            || "sampled".to_owned(),
+            |proof| {
+                format!(
+                    "{} {} over {} boxes ({})",
+                    if margin.kind.larger_is_better() {
+                        "≥"
+                    } else {
+                        "≤"
+                    },
+                    significant(proof.bound, 4),
+                    proof.boxes,
+                    escape(proof.method)
+                )
+            },
+        );
+        let unit = margin.kind.unit();
         let _ = write!(
             out,
-            "<tr><td>{}</td><td>{}</td><td class=\"n\">{}</td><td>{verdict}</td>\
-             <td class=\"n\">{}</td><td class=\"n\">{} {ft}</td><td>{proof}</td></tr>",
+            "<tr><td>{}</td><td>{}</td><td class=\"n\">{} {unit}</td><td>{verdict}</td>\
+             <td class=\"n\">{}</td><td class=\"n\">{} {ft}</td><td>{bound}</td></tr>",
             summary.mode.name(),
             margin.kind.name(),
             significant(margin.worst.value, 4),
