@@ -254,20 +254,22 @@ mod tests {
             assert_eq!(design.wheel, point.wheel);
             for mode in Mode::ALL {
                 let summary = design.mode(mode).unwrap();
-                assert_eq!(summary.margins[0].worst, point.certificate.of(mode));
-                assert_eq!(summary.margins[0].kind, MarginKind::Hurwitz);
+                assert_eq!(summary.margins.len(), Kind::ALL.len());
+                for margin in &summary.margins {
+                    assert_eq!(margin.worst, point.mode(mode).worst(margin.kind));
+                    let proof = point
+                        .mode(mode)
+                        .check_of(margin.kind)
+                        .and_then(|c| c.proof());
+                    assert_eq!(margin.proof.map(|p| p.bound), proof.map(|p| p.bound));
+                }
             }
             let names: Vec<&str> = point.active.iter().map(|a| a.name()).collect();
             assert_eq!(design.active, names);
         }
-        assert_eq!(
-            input.requirements[0],
-            Requirement {
-                mode: Mode::Lateral,
-                kind: MarginKind::Hurwitz,
-                threshold: 0.01
-            }
-        );
+        let lateral = &input.requirements[0];
+        assert_eq!(lateral.mode, Mode::Lateral);
+        assert_eq!(lateral.required, problem.stability.lateral.list[0]);
     }
 
     #[test]
