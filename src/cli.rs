@@ -23,10 +23,11 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Compute the Pareto front (wheel weight vs spin energy), certified
-    /// over the whole envelope; writes front.json, front.csv, front.svg.
+    /// over the whole envelope; writes front.json, front.csv, front.svg and
+    /// report.html.
     Solve(SolveArgs),
     /// Check one wheel design: each mode's worst-case margin over the
-    /// envelope and where it occurs.
+    /// envelope and where it occurs; writes report.html.
     Check(CheckArgs),
     /// Shortest stable cable vs drag-to-weight ratio, with and without a
     /// wheel (the seed's Figs. 2–6); prints CSV, writes curves.csv and
@@ -35,6 +36,10 @@ pub enum Command {
     /// Roots of both quartics at one flight condition, with damping ratio,
     /// natural frequency, period and margins.
     Modes(ModesArgs),
+    /// The lateral motion after a side gust (sway velocity U0·tan 1°, yaw
+    /// rate 1°/s), integrated exactly from Eqs. (1)-(2), with the wheel and
+    /// without; writes simulate.csv and simulate.svg.
+    Simulate(SimulateArgs),
 }
 
 /// A wheel design given on the command line.
@@ -70,7 +75,7 @@ pub struct RequiredWheelArgs {
 pub struct SolveArgs {
     /// The problem file (TOML; see problems/ for examples).
     pub problem: PathBuf,
-    /// Folder for front.json, front.csv and front.svg [default: out/<problem file stem>].
+    /// Folder for front.json, front.csv, front.svg and report.html [default: out/<problem file stem>].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Pareto points to report, overriding the file's front.points (2–10000).
@@ -95,6 +100,9 @@ pub struct CheckArgs {
     /// Print JSON: { "lateral": {…}, "longitudinal": {…}, "pass": … }.
     #[arg(long)]
     pub json: bool,
+    /// Folder for report.html [default: out/<problem file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// `curves`.
@@ -127,4 +135,26 @@ pub struct ModesArgs {
     /// A wheel (all three or none: none means the box alone).
     #[command(flatten)]
     pub wheel: WheelArgs,
+}
+
+/// `simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The problem file (TOML).
+    pub problem: PathBuf,
+    /// Drag-to-weight ratio D/W of the flight condition (> 0).
+    #[arg(long, value_name = "D")]
+    pub drag_to_weight: f64,
+    /// Cable length l, in ft (imperial) or m (SI) (> 0).
+    #[arg(long, value_name = "L")]
+    pub cable: f64,
+    /// A wheel (all three or none: none means the box alone).
+    #[command(flatten)]
+    pub wheel: WheelArgs,
+    /// Simulated time in s, at most 86400 [default: 6 periods of the slowest oscillatory mode, at most 600 s].
+    #[arg(long, value_name = "T")]
+    pub duration: Option<f64>,
+    /// Folder for simulate.csv and simulate.svg [default: out/<problem file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }

@@ -15,7 +15,7 @@ use common::{command, root, scratch, stderr};
 
 const EXAMPLE: &str = "problems/container-8x8x20.toml";
 const EXAMPLE_SI: &str = "problems/container-si.toml";
-const FRONT: [&str; 3] = ["front.csv", "front.json", "front.svg"];
+const FRONT: [&str; 4] = ["front.csv", "front.json", "front.svg", "report.html"];
 const INJECT: &str = report::commit::FAULT_HOOK;
 /// Step 5 of a commit is "the new files are written in the staging folder".
 const AFTER_WRITING: &str = "fail-after:5";

@@ -1,4 +1,5 @@
-//! `solve`: the Pareto front, written as front.json, front.csv and front.svg.
+//! `solve`: the Pareto front, written as front.json, front.csv and front.svg,
+//! and the page report.html.
 
 use anyhow::{Context, Result, bail};
 use optimizer::problem::{MAX_FRONT_POINTS, MIN_FRONT_POINTS};
@@ -59,6 +60,11 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
         (
             "front.svg",
             report::plot::front_svg_of_run(&problem, &solution, &run)?.into_bytes(),
+        ),
+        (
+            "report.html",
+            report::html::report_html(&report::html::from_solution(&problem, &solution))?
+                .into_bytes(),
         ),
     ];
     // Standard output first: if it cannot be written, the run fails with

@@ -50,8 +50,10 @@ pub mod commit;
 pub mod curves;
 mod diagnosis;
 pub mod front;
+pub mod html;
 pub mod plot;
 pub mod run;
+pub mod simulate;
 pub mod table;
 mod text;
 
