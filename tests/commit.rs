@@ -19,7 +19,7 @@ use report::commit::FAULT_HOOK;
 mod common;
 use common::{EXAMPLE, command, root, scratch, stderr};
 
-const FRONT: [&str; 3] = ["front.json", "front.csv", "front.svg"];
+const FRONT: [&str; 4] = ["front.json", "front.csv", "front.svg", "report.html"];
 /// More steps than any commit has: the loops below end when a run is no
 /// longer killed, and this bounds them if that never happens.
 const MAX_STEPS: usize = 64;
@@ -145,7 +145,7 @@ fn a_solve_killed_at_any_step_leaves_one_runs_files_and_the_next_run_tidies_up()
         assert_eq!(names(&base), set(&[".out.lock", "out"]), "step {step}");
         assert_eq!(
             names(&out),
-            set(&["front.csv", "front.json", "front.svg", "notes.txt", "sub"]),
+            set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
             "step {step}"
         );
         users_files_are_there(&out);
@@ -206,7 +206,7 @@ fn in_the_working_folder_a_killed_solve_is_rolled_forward_by_the_next_run() {
         assert_eq!(names(&base), set(&[".out.lock", "out"]), "step {step}");
         assert_eq!(
             names(&out),
-            set(&["front.csv", "front.json", "front.svg", "notes.txt", "sub"]),
+            set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
             "step {step}"
         );
         users_files_are_there(&out);
@@ -248,7 +248,7 @@ fn a_failure_at_any_step_before_the_commit_point_changes_nothing() {
                     assert_eq!(names(&base), set(&[".out.lock", "out"]), "{name} {step}");
                     assert_eq!(
                         names(&out),
-                        set(&["front.csv", "front.json", "front.svg", "notes.txt", "sub"]),
+                        set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
                         "{name}, step {step}"
                     );
                 }
@@ -292,7 +292,16 @@ fn concurrent_solves_into_one_folder_each_land_whole() {
     ok(&solve(out.to_str().unwrap(), 2, None, None));
     let done = AtomicBool::new(false);
     let observed = AtomicUsize::new(0);
+    /// Stops the reader however the writers' loop ends, a failed assertion
+    /// included: otherwise the scope would wait for the reader for ever.
+    struct StopOnDrop<'a>(&'a AtomicBool);
+    impl Drop for StopOnDrop<'_> {
+        fn drop(&mut self) {
+            self.0.store(true, Ordering::Relaxed);
+        }
+    }
     std::thread::scope(|scope| {
+        let stop = StopOnDrop(&done);
         let reader = scope.spawn(|| {
             while !done.load(Ordering::Relaxed) {
                 if let Some([json, csv, svg]) = read_through_folder(&out) {
@@ -320,7 +329,7 @@ fn concurrent_solves_into_one_folder_each_land_whole() {
             assert_eq!(names(&base), set(&[".out.lock", "out"]), "round {round}");
             assert_eq!(names(&out), set(&FRONT), "round {round}");
         }
-        done.store(true, Ordering::Relaxed);
+        drop(stop);
         reader.join().unwrap();
     });
     assert!(
