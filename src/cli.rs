@@ -33,7 +33,8 @@ pub enum Command {
     /// curves.svg.
     Curves(CurvesArgs),
     /// Roots of both quartics at one flight condition, with damping ratio,
-    /// natural frequency, period and margins.
+    /// natural frequency, period and margins; with --axis or --tilt-to-*,
+    /// the roots of the coupled motion of a wheel about that axis.
     Modes(ModesArgs),
 }
 
@@ -63,6 +64,30 @@ pub struct RequiredWheelArgs {
     /// Wheel spin rate ω1, in rad/s.
     #[arg(long, value_name = "OMEGA")]
     pub spin: f64,
+}
+
+/// The wheel's spin axis, when it is not the pitch axis.
+#[derive(Debug, Clone, Args)]
+pub struct AxisArgs {
+    /// Spin axis as a direction EX,EY,EZ in body axes (x forward, y
+    /// starboard, z down), normalised to unit length; 0,1,0 is the pitch axis.
+    #[arg(
+        long,
+        value_name = "EX,EY,EZ",
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        conflicts_with_all = ["tilt_to_yaw", "tilt_to_roll"]
+    )]
+    pub axis: Option<Vec<f64>>,
+    /// Spin axis tilted from the pitch axis toward yaw (z) by this angle, in
+    /// degrees: e = (sin b, cos a·cos b, sin a·cos b) with a this angle and
+    /// b the tilt to roll [default: 0].
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub tilt_to_yaw: Option<f64>,
+    /// Spin axis tilted from the pitch axis toward roll (x) by this angle,
+    /// in degrees [default: 0].
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub tilt_to_roll: Option<f64>,
 }
 
 /// `solve`.
@@ -127,4 +152,8 @@ pub struct ModesArgs {
     /// A wheel (all three or none: none means the box alone).
     #[command(flatten)]
     pub wheel: WheelArgs,
+    /// With a spin axis, the roots of the coupled motion are printed
+    /// instead of the two quartics'.
+    #[command(flatten)]
+    pub axis: AxisArgs,
 }

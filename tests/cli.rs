@@ -578,3 +578,115 @@ fn modes_prints_both_quartics_roots_and_margins() {
     ]);
     assert!(!stdout(&wheel).contains("UNSTABLE"), "{}", stdout(&wheel));
 }
+
+/// The lines of the root tables `modes` prints, sorted.
+fn root_lines(text: &str) -> Vec<String> {
+    let mut lines: Vec<String> = text
+        .lines()
+        .map(str::trim)
+        .filter(|line| line.starts_with(['+', '-']) && line.contains('i'))
+        .map(str::to_owned)
+        .collect();
+    lines.sort();
+    lines
+}
+
+#[test]
+fn modes_with_a_spin_axis_prints_the_roots_of_the_coupled_motion() {
+    let modes = |extra: &[&str]| {
+        let mut args = vec![
+            "modes",
+            EXAMPLE,
+            "--drag-to-weight",
+            "0.1",
+            "--cable",
+            "150",
+            "--fraction",
+            "0.1",
+            "--radius",
+            "3.5",
+            "--spin",
+            "30",
+        ];
+        args.extend(extra);
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(0), "{extra:?}: {}", stderr(&out));
+        stdout(&out)
+    };
+    let quartics = modes(&[]);
+    assert!(!quartics.contains("coupled"));
+    // Along the pitch axis the coupled roots are those of Eqs. (3) and (4).
+    let pitch = modes(&["--axis", "0,1,0"]);
+    assert!(pitch.contains("coupled motion") && !pitch.contains("quartic"));
+    assert_eq!(root_lines(&pitch).len(), 8);
+    assert_eq!(root_lines(&pitch), root_lines(&quartics));
+    // The same tilted axis, as angles and as a vector (cos 20°, sin 20°).
+    let tilted = modes(&["--tilt-to-yaw", "20"]);
+    assert!(tilted.contains("tilt to yaw 20.0000°"), "{tilted}");
+    assert_eq!(root_lines(&tilted).len(), 8);
+    assert_ne!(root_lines(&tilted), root_lines(&pitch));
+    let as_vector = modes(&["--axis", "0,0.9396926207859084,0.3420201433256687"]);
+    assert_eq!(root_lines(&as_vector), root_lines(&tilted));
+    let negative = modes(&["--axis", "-0.5,0.8660254037844386,0"]);
+    assert!(negative.contains("tilt to roll -30.0000°"), "{negative}");
+}
+
+#[test]
+fn modes_refuses_an_axis_without_direction_and_names_the_flag() {
+    let cases: [(&[&str], &str); 7] = [
+        (&["--axis", "0,0,0"], "--axis"),
+        (&["--axis", "1,2"], "--axis"),
+        (&["--axis", "1,nan,0"], "--axis"),
+        (&["--tilt-to-yaw", "nan"], "--tilt-to-yaw"),
+        (&["--tilt-to-roll", "inf"], "--tilt-to-roll"),
+        (&["--axis", "1,0,0", "--tilt-to-yaw", "3"], "--axis"),
+        // About x the disk lies across the 8 ft width and height.
+        (&["--axis", "1,0,0", "--radius", "4.5"], "--radius"),
+    ];
+    for (extra, named) in cases {
+        let mut args = vec![
+            "modes",
+            EXAMPLE,
+            "--drag-to-weight",
+            "0.05",
+            "--cable",
+            "100",
+            "--fraction",
+            "0.1",
+            "--spin",
+            "30",
+        ];
+        if !extra.contains(&"--radius") {
+            args.extend(["--radius", "3.5"]);
+        }
+        args.extend(extra);
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}");
+        assert!(stderr(&out).contains(named), "{extra:?}: {}", stderr(&out));
+        assert!(!stderr(&out).contains("panicked"), "{extra:?}");
+        assert!(stdout(&out).is_empty(), "{extra:?}");
+    }
+    // A 4.5 ft disk does not fit across the 8 ft height about the pitch
+    // axis, but tilted 30° toward yaw it reaches only 4.5·cos 30° = 3.9 ft
+    // up and down.
+    let fits = |extra: &[&str]| {
+        let mut args = vec![
+            "modes",
+            EXAMPLE,
+            "--drag-to-weight",
+            "0.05",
+            "--cable",
+            "100",
+            "--fraction",
+            "0.1",
+            "--radius",
+            "4.5",
+            "--spin",
+            "30",
+        ];
+        args.extend(extra);
+        run(&args).status.code()
+    };
+    assert_eq!(fits(&[]), Some(2));
+    assert_eq!(fits(&["--tilt-to-yaw", "30"]), Some(0));
+}

@@ -18,10 +18,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
-use model::Wheel;
+use model::{ModelError, SpinAxis, Wheel};
 use optimizer::problem::Problem;
 
-use crate::cli::{Cli, Command, RequiredWheelArgs, WheelArgs};
+use crate::cli::{AxisArgs, Cli, Command, RequiredWheelArgs, WheelArgs};
 
 /// Writes to standard output; a reader that went away (`| head`) is not
 /// an error.
@@ -91,25 +91,47 @@ pub(crate) fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<V
     Ok(files.into_iter().map(|(path, _)| path).collect())
 }
 
-/// A wheel from the command line, checked against the problem's box.
+/// A wheel from the command line spinning about the pitch axis, checked
+/// against the problem's box.
 pub(crate) fn wheel_from(
     problem: &Problem,
     fraction: f64,
     radius: f64,
     spin: f64,
 ) -> Result<Wheel> {
+    wheel_about(problem, fraction, radius, spin, &SpinAxis::Pitch)
+}
+
+/// A wheel from the command line spinning about `axis`, checked against the
+/// problem's box.
+fn wheel_about(
+    problem: &Problem,
+    fraction: f64,
+    radius: f64,
+    spin: f64,
+    axis: &SpinAxis,
+) -> Result<Wheel> {
     let unit = problem.system.units.length();
     if !(fraction.is_finite() && (0.0..1.0).contains(&fraction)) {
         bail!("--fraction: {fraction} is out of range; expected a weight fraction W1/W in [0, 1)");
     }
-    let max_radius = problem.system.load.max_wheel_radius();
     if !(radius.is_finite() && radius > 0.0) {
         bail!("--radius: {radius} is out of range; expected a radius > 0 {unit}");
     }
+    let e = axis.unit_vector();
+    let max_radius = problem.system.load.max_wheel_radius_about(e);
     if radius > max_radius {
+        let why = if *axis == SpinAxis::Pitch {
+            "(half the smaller of length and height, since the wheel spins about the y axis)"
+                .to_string()
+        } else {
+            format!(
+                "for a wheel spinning about ({:.6}, {:.6}, {:.6})",
+                e[0], e[1], e[2]
+            )
+        };
         bail!(
-            "--radius: {radius} {unit} does not fit in the box: at most {max_radius} {unit} \
-             (half the smaller of length and height, since the wheel spins about the y axis)"
+            "--radius: {radius} {unit} does not fit in the box: at most {max_radius} {unit} {why}"
         );
     }
     if !(spin.is_finite() && spin >= 0.0) {
@@ -124,10 +146,48 @@ pub(crate) fn wheel_from(
 }
 
 pub(crate) fn optional_wheel(problem: &Problem, args: &WheelArgs) -> Result<Option<Wheel>> {
+    optional_wheel_about(problem, args, &SpinAxis::Pitch)
+}
+
+/// The wheel of `args`, if any, spinning about `axis`.
+pub(crate) fn optional_wheel_about(
+    problem: &Problem,
+    args: &WheelArgs,
+    axis: &SpinAxis,
+) -> Result<Option<Wheel>> {
     match (args.fraction, args.radius, args.spin) {
-        (Some(w), Some(r), Some(s)) => wheel_from(problem, w, r, s).map(Some),
+        (Some(w), Some(r), Some(s)) => wheel_about(problem, w, r, s, axis).map(Some),
         _ => Ok(None),
     }
+}
+
+/// The spin axis of `--axis` or `--tilt-to-yaw`/`--tilt-to-roll`; `None`
+/// when none of them is given.
+pub(crate) fn spin_axis(args: &AxisArgs) -> Result<Option<SpinAxis>> {
+    if let Some(components) = &args.axis {
+        let Ok(direction) = <[f64; 3]>::try_from(components.as_slice()) else {
+            bail!(
+                "--axis: expected three components EX,EY,EZ, got {}",
+                components.len()
+            );
+        };
+        return SpinAxis::vector(direction)
+            .map(Some)
+            .map_err(|e| anyhow::anyhow!("--axis: {e}"));
+    }
+    if args.tilt_to_yaw.is_none() && args.tilt_to_roll.is_none() {
+        return Ok(None);
+    }
+    let (a, b) = (
+        args.tilt_to_yaw.unwrap_or(0.0),
+        args.tilt_to_roll.unwrap_or(0.0),
+    );
+    SpinAxis::tilt(a, b).map(Some).map_err(|e| match e {
+        ModelError::TiltNotFinite { name, .. } => {
+            anyhow::anyhow!("--{}: {e}", name.replace('_', "-"))
+        }
+        other => anyhow::anyhow!(other),
+    })
 }
 
 pub(crate) fn required_wheel(problem: &Problem, args: &RequiredWheelArgs) -> Result<Wheel> {

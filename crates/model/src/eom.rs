@@ -49,17 +49,17 @@ impl PolyMatrix {
 }
 
 /// `c1 λ + c0`.
-fn linear(c1: f64, c0: f64) -> Poly {
+pub(crate) fn linear(c1: f64, c0: f64) -> Poly {
     Poly::new(vec![c1, c0])
 }
 
 /// `c2 λ²`.
-fn quadratic(c2: f64) -> Poly {
+pub(crate) fn quadratic(c2: f64) -> Poly {
     Poly::new(vec![c2, 0.0, 0.0])
 }
 
 /// A constant entry.
-fn k(c: f64) -> Poly {
+pub(crate) fn k(c: f64) -> Poly {
     Poly::constant(c)
 }
 

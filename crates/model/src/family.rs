@@ -236,6 +236,48 @@ impl From<&crate::system::MassProperties> for Inertias<f64> {
     }
 }
 
+/// The mass of box plus wheel and the parts its inertias are made of,
+/// whatever the wheel's axis: what [`inertias`] adds up for the pitch axis
+/// and [`crate::coupled`] for any other.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassParts<T> {
+    /// Total mass `m = W/g`.
+    pub mass: T,
+    /// Principal inertias `(Ab, Bb, Cb)` of the box without its wheel,
+    /// `mb k²` with the box's radii of gyration and `mb = m − m1`.
+    pub box_principal: [T; 3],
+    /// Wheel polar inertia `C1 = kp m1 r²`, about its spin axis.
+    pub polar: T,
+    /// Wheel transverse inertia `A1 = kt m1 r²`, about any axis across it.
+    pub transverse: T,
+}
+
+/// The mass parts of `system` with a wheel of the given shape, weight
+/// fraction `w` and radius `r`, in the units `scales`.
+pub fn mass_parts<T: Real>(
+    system: &SlungLoad,
+    shape: WheelShape,
+    fraction: f64,
+    radius: f64,
+    scales: &Scales,
+) -> MassParts<T> {
+    let k = T::from_f64;
+    let mass = k(system.load.weight) / k(system.units.gravity());
+    let mass: T = mass / k(scales.mass);
+    let wheel_mass = k(fraction) * mass;
+    let box_mass = mass - wheel_mass;
+    let gyration = system.load.gyration_squared_in::<T>();
+    let length2 = k(scales.length) * k(scales.length);
+    let r: T = scales.convert(radius, 0, 1, 0);
+    let r2 = r * r;
+    MassParts {
+        mass,
+        box_principal: gyration.map(|k2| box_mass * k2 / length2),
+        polar: k(shape.polar_factor()) * wheel_mass * r2,
+        transverse: k(shape.transverse_factor()) * wheel_mass * r2,
+    }
+}
+
 /// The inertias of `system` with a wheel of the given shape, weight
 /// fraction `w` and radius `r` about the pitch axis, in the units `scales`.
 /// Box inertias are `mb k²` with the box's radii of gyration; the wheel
@@ -247,23 +289,14 @@ pub fn inertias<T: Real>(
     radius: f64,
     scales: &Scales,
 ) -> Inertias<T> {
-    let k = T::from_f64;
-    let mass = k(system.load.weight) / k(system.units.gravity());
-    let mass: T = mass / k(scales.mass);
-    let wheel_mass = k(fraction) * mass;
-    let box_mass = mass - wheel_mass;
-    let gyration = system.load.gyration_squared_in::<T>();
-    let length2 = k(scales.length) * k(scales.length);
-    let r: T = scales.convert(radius, 0, 1, 0);
-    let r2 = r * r;
-    let polar = k(shape.polar_factor()) * wheel_mass * r2;
-    let transverse = k(shape.transverse_factor()) * wheel_mass * r2;
+    let parts = mass_parts::<T>(system, shape, fraction, radius, scales);
+    let [ab, bb, cb] = parts.box_principal;
     Inertias {
-        mass,
-        polar,
-        roll: box_mass * gyration[0] / length2 + transverse,
-        pitch: box_mass * gyration[1] / length2 + polar,
-        yaw: box_mass * gyration[2] / length2 + transverse,
+        mass: parts.mass,
+        polar: parts.polar,
+        roll: ab + parts.transverse,
+        pitch: bb + parts.polar,
+        yaw: cb + parts.transverse,
     }
 }
 

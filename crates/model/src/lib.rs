@@ -13,6 +13,12 @@
 //! [`eom`] builds as polynomial matrices in λ so that the expansions can be
 //! checked rather than trusted.
 //!
+//! A wheel whose spin axis is not the pitch axis couples the two motions:
+//! [`coupled`] joins Eqs. (1) and (2) into one 10 × 10 matrix with the full
+//! inertia tensor and the gyroscopic moment `−ω × h`, and gives its
+//! characteristic polynomial of degree 8, which along the pitch axis is
+//! Eq. (3) times Eq. (4).
+//!
 //! ```
 //! use slungwheel_model::{SlungLoad, Wheel};
 //! let system = SlungLoad::seed_container();
@@ -23,12 +29,18 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod coupled;
 pub mod eom;
+pub mod error;
 pub mod family;
 pub mod quartic;
 pub mod system;
 
-pub use family::{AeroConstants, Inertias, Quartic, Scales};
+pub use coupled::{
+    CoupledMass, SpinAxis, coupled_characteristic, coupled_matrix, coupled_polynomial,
+};
+pub use error::ModelError;
+pub use family::{AeroConstants, Inertias, MassParts, Quartic, Scales};
 pub use quartic::{Mode, QuarticInCable, lateral_quartic, longitudinal_quartic, quartic};
 pub use system::{
     Aero, FlightCondition, Load, MassProperties, SlungLoad, Units, Wheel, WheelShape,

@@ -131,7 +131,19 @@ impl Load {
     /// The largest wheel radius that fits: the wheel spins about the y axis,
     /// so it lies in the x–z plane.
     pub fn max_wheel_radius(&self) -> f64 {
-        0.5 * self.length.min(self.height)
+        self.max_wheel_radius_about([0.0, 1.0, 0.0])
+    }
+
+    /// The largest wheel radius that fits, centred in the box, when it
+    /// spins about the unit vector `e`: a disk of radius r reaches
+    /// `r·sqrt(1 − ej²)` from the centre along each axis j, which must stay
+    /// within half the box's size along j.
+    pub fn max_wheel_radius_about(&self, e: [f64; 3]) -> f64 {
+        [self.length, self.width, self.height]
+            .iter()
+            .zip(e)
+            .map(|(size, ej)| 0.5 * size / (1.0 - ej * ej).max(0.0).sqrt())
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
