@@ -45,6 +45,25 @@
 //! cancelled by hand, so that a fast wheel costs no accuracy. Along y,
 //! `hx = hz = α = β = γ = 0` and `p` is Eq. (3) times Eq. (4), whose spin
 //! term is `(H²/A′)·G`. The leading coefficient is `m² l² det(I)/Ixx > 0`.
+//!
+//! ```
+//! use slungwheel_model::{CoupledMass, SlungLoad, SpinAxis, Wheel, WheelShape};
+//! use slungwheel_model::{coupled_characteristic, lateral_quartic, longitudinal_quartic};
+//!
+//! let system = SlungLoad::seed_container();
+//! let disk = Wheel { shape: WheelShape::Disk, fraction: 0.1, radius: 3.5, spin: 30.0 };
+//! let flight = system.flight(0.1);
+//! // Along pitch: Eq. (3) times Eq. (4); the constant terms show it.
+//! let pitch = CoupledMass::new(&system, &disk, &SpinAxis::Pitch);
+//! let p = coupled_characteristic(&pitch, &flight, 150.0);
+//! let mass = system.mass(&disk);
+//! let product = longitudinal_quartic(&mass, &flight, 150.0)[4] * lateral_quartic(&mass, &flight, 150.0)[4];
+//! assert!((p[8] - product).abs() < 1e-14 * product);
+//! // Tilted 20° toward yaw: one polynomial for the whole motion.
+//! let tilted = CoupledMass::new(&system, &disk, &SpinAxis::tilt(20.0, 0.0).unwrap());
+//! let p = coupled_characteristic(&tilted, &flight, 150.0);
+//! assert!(p.iter().all(|&a| a > 0.0));
+//! ```
 
 use stability::{Poly, Real, Ring};
 
@@ -564,6 +583,34 @@ mod tests {
             let slack: Vec<f64> = (0..3).map(|j| half[j] - reach[j]).collect();
             assert!(slack.iter().all(|&s| s > -1e-9), "{axis:?}: {slack:?}");
             assert!(slack.iter().any(|&s| s < 1e-6), "{axis:?}: {slack:?}");
+        }
+    }
+
+    /// With the pitch row's sign turned to that of the others
+    /// (`I ω̇ + ω × h − M`), the rotational block of the matrix is `I λ²`
+    /// plus the skew matrix of `h` times `λ`: inertia symmetric, gyroscopic
+    /// moments workless.
+    #[test]
+    fn the_rotational_block_is_the_tensor_and_the_skew_matrix_of_h() {
+        let system = SlungLoad::seed_container();
+        let axis = SpinAxis::vector([0.4, 0.7, -0.6]).unwrap();
+        let mass = CoupledMass::new(&system, &heavy_disk(30.0), &axis);
+        let matrix = coupled_matrix(&mass, &system.flight(0.05), 90.0);
+        // Rows and columns of roll, pitch and yaw: (φ, θ, ψ).
+        let (rows, columns) = ([7, 2, 8], [8, 3, 7]);
+        let sign = [1.0, -1.0, 1.0];
+        let [hx, hy, hz] = mass.h;
+        let skew = [[0.0, hz, -hy], [-hz, 0.0, hx], [hy, -hx, 0.0]];
+        for j in 0..3 {
+            for k in 0..3 {
+                let entry = &matrix.rows[rows[j]][columns[k]].coeffs;
+                let padded: Vec<f64> = std::iter::repeat_n(0.0, 3 - entry.len())
+                    .chain(entry.iter().copied())
+                    .collect();
+                assert_eq!(sign[j] * padded[0], mass.inertia[j][k], "λ² ({j}, {k})");
+                assert_eq!(sign[j] * padded[1], skew[j][k], "λ ({j}, {k})");
+                assert_eq!(padded[2], 0.0, "1 ({j}, {k})");
+            }
         }
     }
 
