@@ -27,7 +27,10 @@
 //! conservation of the roll component of angular momentum. Both are the
 //! neutral integrals Eq. (4) also leaves out.
 //!
-//! [`coupled_characteristic`] computes `p` from a closed form. Eliminating
+//! [`coupled_characteristic`] computes `p` from a closed form, and
+//! [`coupled_polynomial`] the same divided by `l²` in any number type and
+//! unit system ([`crate::family`]), for enclosures and natural units.
+//! Eliminating
 //! the kinematic rows and the cable tension, dividing the roll row and the
 //! roll column by `λ` (which removes `λ²`), and eliminating roll with its
 //! constant pivot `Ixx` leaves a 4 × 4 determinant whose expansion is
@@ -499,10 +502,10 @@ mod tests {
                 let coupled = CoupledMass::new(&system, &wheel, &axis);
                 assert_eq!(coupled.m, mass.m);
                 let diagonal = [mass.a_roll, mass.b_pitch, mass.c_yaw];
-                for j in 0..3 {
-                    for k in 0..3 {
-                        let expected = if j == k { diagonal[j] } else { 0.0 };
-                        assert_eq!(coupled.inertia[j][k], expected, "I[{j}][{k}]");
+                for (j, (row, principal)) in coupled.inertia.iter().zip(diagonal).enumerate() {
+                    for (k, &entry) in row.iter().enumerate() {
+                        let expected = if j == k { principal } else { 0.0 };
+                        assert_eq!(entry, expected, "I[{j}][{k}]");
                     }
                 }
                 assert_eq!(coupled.h, [0.0, mass.h, 0.0]);
@@ -611,6 +614,49 @@ mod tests {
                 assert_eq!(sign[j] * padded[1], skew[j][k], "λ ({j}, {k})");
                 assert_eq!(padded[2], 0.0, "1 ({j}, {k})");
             }
+        }
+    }
+
+    /// The same motion in units of the load itself: every root scaled by
+    /// the time unit, and an interval evaluation encloses the `f64` one.
+    #[test]
+    fn in_natural_units_and_in_intervals_it_is_the_same_polynomial() {
+        use crate::family::AeroConstants;
+        use stability::Interval;
+        let system = SlungLoad::seed_container();
+        let wheel = heavy_disk(30.0);
+        let e = SpinAxis::tilt(20.0, 10.0).unwrap().unit_vector();
+        let (delta, l) = (0.05, 80.0);
+        let physical = coupled_characteristic(
+            &CoupledMass::new(&system, &wheel, &SpinAxis::Vector(e)),
+            &system.flight(delta),
+            l,
+        );
+        let scales = Scales::natural(&system);
+        let natural = coupled_polynomial(
+            &CoupledMass::in_units(&system, &wheel, e, &scales),
+            &FlightCondition::new(&AeroConstants::new(&system, &scales), delta),
+            scales.length / l,
+        );
+        let roots = |p: &[f64]| -> Vec<_> { stability::roots(p).iter().map(|r| r.value).collect() };
+        for (a, b) in roots(&physical).iter().zip(roots(&natural)) {
+            let expected = a * scales.time;
+            assert!(
+                (b - expected).norm() < 1e-10 * expected.norm(),
+                "{b} vs {expected}"
+            );
+        }
+        let enclosure = coupled_polynomial(
+            &CoupledMass::in_units(&system, &wheel, e.map(Interval::point), &scales),
+            &FlightCondition::new(
+                &AeroConstants::<Interval>::new(&system, &scales),
+                Interval::point(delta),
+            ),
+            Interval::point(scales.length) / Interval::point(l),
+        );
+        for (interval, x) in enclosure.iter().zip(natural) {
+            assert!(interval.contains(x), "{interval:?} does not hold {x}");
+            assert!(interval.width() < 1e-12 * x.abs(), "{interval:?}");
         }
     }
 
