@@ -25,7 +25,7 @@ use optimizer::problem::Problem;
 use proptest::prelude::*;
 use stability::Poly;
 
-/// An SI box with its own radii of gyration, unlike the seed's container.
+/// An SI box with its own radii of gyration, unlike the shipped example.
 fn si_box() -> SlungLoad {
     SlungLoad {
         units: Units::Si,

@@ -36,7 +36,7 @@ pub fn run(args: ModesArgs) -> Result<Outcome> {
             let mass = problem.system.mass(&wheel);
             for mode in Mode::ALL {
                 let title = format!(
-                    "{} quartic (seed Eq. {})",
+                    "{} quartic (Eq. {})",
                     mode.name(),
                     if mode == Mode::Lateral { 4 } else { 3 }
                 );

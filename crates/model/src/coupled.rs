@@ -561,8 +561,9 @@ mod tests {
         ] {
             let e = axis.unit_vector();
             let r = load.max_wheel_radius_about(e);
-            // Two unit vectors across e span the disk's plane.
-            let seed = if e[0].abs() < 0.9 {
+            // Any vector off e, crossed with e, gives one across it; e crossed
+            // with that gives the other: together they span the disk.
+            let off_axis = if e[0].abs() < 0.9 {
                 [1.0, 0.0, 0.0]
             } else {
                 [0.0, 1.0, 0.0]
@@ -574,7 +575,7 @@ mod tests {
                     a[0] * b[1] - a[1] * b[0],
                 ]
             };
-            let u = cross(e, seed).map(|c| c / norm(cross(e, seed)));
+            let u = cross(e, off_axis).map(|c| c / norm(cross(e, off_axis)));
             let v = cross(e, u);
             let mut reach = [0.0f64; 3];
             for step in 0..20_000 {
