@@ -145,7 +145,14 @@ fn a_solve_killed_at_any_step_leaves_one_runs_files_and_the_next_run_tidies_up()
         assert_eq!(names(&base), set(&[".out.lock", "out"]), "step {step}");
         assert_eq!(
             names(&out),
-            set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
+            set(&[
+                "front.csv",
+                "front.json",
+                "front.svg",
+                "notes.txt",
+                "report.html",
+                "sub"
+            ]),
             "step {step}"
         );
         users_files_are_there(&out);
@@ -206,7 +213,14 @@ fn in_the_working_folder_a_killed_solve_is_rolled_forward_by_the_next_run() {
         assert_eq!(names(&base), set(&[".out.lock", "out"]), "step {step}");
         assert_eq!(
             names(&out),
-            set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
+            set(&[
+                "front.csv",
+                "front.json",
+                "front.svg",
+                "notes.txt",
+                "report.html",
+                "sub"
+            ]),
             "step {step}"
         );
         users_files_are_there(&out);
@@ -248,7 +262,14 @@ fn a_failure_at_any_step_before_the_commit_point_changes_nothing() {
                     assert_eq!(names(&base), set(&[".out.lock", "out"]), "{name} {step}");
                     assert_eq!(
                         names(&out),
-                        set(&["front.csv", "front.json", "front.svg", "notes.txt", "report.html", "sub"]),
+                        set(&[
+                            "front.csv",
+                            "front.json",
+                            "front.svg",
+                            "notes.txt",
+                            "report.html",
+                            "sub"
+                        ]),
                         "{name}, step {step}"
                     );
                 }

@@ -123,10 +123,14 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
     };
     let requirement = &diagnosis.requirement;
     let what = requirement.kind.describe();
-    let alone = if requirement.met_by(diagnosis.best_value) {
+    let alone = if !requirement.met_by(diagnosis.best_value) {
+        ""
+    } else if problem.stability.lateral.list.len() > 1 {
         " Each lateral requirement can be met alone, but not all of them together."
     } else {
-        ""
+        " That wheel meets it where it was sampled, but no design could be proven to meet it \
+         over the whole envelope: its spin window is narrower than the slack designs are \
+         placed with, or its margin is within rounding of the requirement."
     };
     format!(
         "infeasible: no allowed wheel reaches a lateral {what} {}: the best worst-case \

@@ -218,6 +218,10 @@ impl Sizing<'_> {
         let bounds = self.problem.wheel.weight_fraction;
         let mut from = bounds.lo;
         let mut proven_below: Option<f64> = None;
+        // Each weight found uncertifiable in a row moves the search up four
+        // times further than the last: at the lightest weights the spin
+        // window can be too narrow to place a design inside by the slack.
+        let mut step = self.settings.weight_tolerance;
         for _ in 0..EXCHANGE_ROUNDS {
             let (w, lower_bound) = self.lightest_within(set, from)?;
             // Bounds within a subset of the envelope hold for all of it.
@@ -234,7 +238,10 @@ impl Sizing<'_> {
                 }
                 Check::Learned => from = from.max(proven_below.unwrap_or(from)),
                 // Not certifiable at this weight: look above it.
-                Check::Unprovable => from = w * (1.0 + self.settings.weight_tolerance),
+                Check::Unprovable => {
+                    from = w * (1.0 + step);
+                    step *= 4.0;
+                }
             }
             if from > bounds.hi {
                 return None;
