@@ -203,10 +203,76 @@ fn lower(a: EnvelopePoint, b: EnvelopePoint) -> EnvelopePoint {
 /// The smallest value of `f` over the continuous envelope: grid, then the
 /// grid's local minima refined.
 pub fn minimize<F: EnvelopeFn>(envelope: &Envelope, grid: GridSize, f: &F) -> Minimum {
+    minimize_refining(envelope, grid, REFINED_MINIMA, f)
+}
+
+/// [`minimize`], refining only the `refined` lowest local minima of the
+/// grid.
+pub fn minimize_refining<F: EnvelopeFn>(
+    envelope: &Envelope,
+    grid: GridSize,
+    refined: usize,
+    f: &F,
+) -> Minimum {
     let counted = Counted::new(f);
-    let best = search(&counted, envelope, grid, f64::INFINITY);
+    let best = search(&counted, envelope, grid, f64::INFINITY, refined);
     Minimum {
         point: best,
+        evaluations: counted.evaluations.get(),
+    }
+}
+
+/// The smallest value of `f` on the two cable limits `l = llo` and
+/// `l = lhi`: `points` values of δ on each, then Brent's method along the
+/// limit holding the lowest, between that point's neighbours. For a
+/// function monotone in the cable length on every line of constant δ (the
+/// Hurwitz margin, whose conditions are affine in `1/l`), this is its
+/// minimum over the whole envelope.
+pub fn minimize_on_cable_limits<F: EnvelopeFn>(
+    envelope: &Envelope,
+    points: usize,
+    f: &F,
+) -> Minimum {
+    let counted = Counted::new(f);
+    let n = points.max(2);
+    let d = &envelope.drag_to_weight;
+    let deltas: Vec<f64> = linspace(d.lo, d.hi, n).collect();
+    let limits = [envelope.cable_length.lo, envelope.cable_length.hi];
+    let mut best: Option<(usize, EnvelopePoint)> = None;
+    for (i, &delta) in deltas.iter().enumerate() {
+        let along = counted.f.along(delta);
+        for &l in &limits {
+            let v = along(l);
+            let value = if v.is_nan() { f64::NEG_INFINITY } else { v };
+            if best.is_none_or(|(_, b)| value < b.value) {
+                best = Some((
+                    i,
+                    EnvelopePoint {
+                        value,
+                        drag_to_weight: delta,
+                        cable_length: l,
+                    },
+                ));
+            }
+        }
+    }
+    counted
+        .evaluations
+        .set(counted.evaluations.get() + 2 * n as u64);
+    let (i, mut point) = best.expect("at least two points");
+    if point.value > f64::NEG_INFINITY {
+        let bracket = (deltas[i.saturating_sub(1)], deltas[(i + 1).min(n - 1)]);
+        let line = AlongLine {
+            counted: &counted,
+            fixed_delta: None,
+            cable: point.cable_length,
+        };
+        if let Some(delta) = brent_min(line, bracket) {
+            point = lower(point, counted.at(delta, point.cable_length));
+        }
+    }
+    Minimum {
+        point,
         evaluations: counted.evaluations.get(),
     }
 }
@@ -215,13 +281,14 @@ pub fn minimize<F: EnvelopeFn>(envelope: &Envelope, grid: GridSize, f: &F) -> Mi
 /// along each axis; anything lower found there is refined in turn.
 pub fn minimize_dense<F: EnvelopeFn>(envelope: &Envelope, grid: GridSize, f: &F) -> Minimum {
     let counted = Counted::new(f);
-    let coarse = search(&counted, envelope, grid, f64::INFINITY);
+    let coarse = search(&counted, envelope, grid, f64::INFINITY, REFINED_MINIMA);
     // Only dense-grid minima below the coarse answer can change it.
     let dense = search(
         &counted,
         envelope,
         grid.denser(CONFIRM_FACTOR),
         coarse.value,
+        REFINED_MINIMA,
     );
     Minimum {
         point: lower(coarse, dense),
@@ -233,13 +300,15 @@ thread_local! {
     static GRID: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
-/// Grid scan plus refinement of the lowest local minima that lie below
-/// `below` (pass `∞` to refine every one). Returns the lowest point seen.
+/// Grid scan plus refinement of the `refined` lowest local minima that lie
+/// below `below` (pass `∞` to consider every one). Returns the lowest point
+/// seen.
 fn search<F: EnvelopeFn>(
     counted: &Counted<F>,
     envelope: &Envelope,
     grid: GridSize,
     below: f64,
+    refined: usize,
 ) -> EnvelopePoint {
     let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
     let deltas: Vec<f64> =
@@ -289,9 +358,10 @@ fn search<F: EnvelopeFn>(
     let mut best = point(lowest);
     // The lowest local minima below the bound, kept sorted; on the dense
     // grid few points pass the first test, so the scan stays cheap.
-    let mut minima: Vec<usize> = Vec::with_capacity(REFINED_MINIMA + 1);
+    let refined = refined.max(1);
+    let mut minima: Vec<usize> = Vec::with_capacity(refined + 1);
     for (k, &v) in values.iter().enumerate().filter(|&(_, &v)| v < below) {
-        if minima.len() == REFINED_MINIMA && v >= values[minima[REFINED_MINIMA - 1]] {
+        if minima.len() == refined && v >= values[minima[refined - 1]] {
             continue;
         }
         let (i, j) = (k / m, k % m);
@@ -300,7 +370,7 @@ fn search<F: EnvelopeFn>(
         if is_local_min {
             let at = minima.partition_point(|&q| values[q] <= v);
             minima.insert(at, k);
-            minima.truncate(REFINED_MINIMA);
+            minima.truncate(refined);
         }
     }
 

@@ -18,56 +18,83 @@
 
 use model::FlightCondition;
 use model::family::{self, Inertias};
-use stability::{Poly, Ring, SpinPoly};
+use stability::{Poly, SpinPoly};
 
 use crate::requirement::Region;
 
-/// A finite union of closed intervals of `s ≥ 0`, disjoint and increasing.
-#[derive(Debug, Clone, PartialEq)]
+/// Most intervals a [`SpinSet`] holds. Intersections keep the cheapest:
+/// beyond this many, the highest spins are dropped, which can only cost a
+/// design, never admit a wrong one.
+pub const MAX_INTERVALS: usize = 16;
+
+/// A finite union of closed intervals of `s ≥ 0`, disjoint and increasing,
+/// stored inline (the solver builds millions of them).
+#[derive(Clone, Copy, PartialEq)]
 pub struct SpinSet {
-    /// The intervals `[lo, hi]`; `hi` may be `∞`.
-    pub intervals: Vec<(f64, f64)>,
+    ends: [(f64, f64); MAX_INTERVALS],
+    len: usize,
+}
+
+impl std::fmt::Debug for SpinSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.intervals()).finish()
+    }
 }
 
 impl SpinSet {
     /// Every `s ≥ 0`.
     pub fn all() -> Self {
-        SpinSet {
-            intervals: vec![(0.0, f64::INFINITY)],
-        }
+        SpinSet::up_to(f64::INFINITY)
     }
 
     /// No spin at all.
     pub fn empty() -> Self {
         SpinSet {
-            intervals: Vec::new(),
+            ends: [(0.0, 0.0); MAX_INTERVALS],
+            len: 0,
         }
     }
 
     /// `[0, hi]`.
     pub fn up_to(hi: f64) -> Self {
+        let mut set = SpinSet::empty();
         if hi >= 0.0 {
-            SpinSet {
-                intervals: vec![(0.0, hi)],
+            set.push(0.0, hi);
+        }
+        set
+    }
+
+    /// The intervals `[lo, hi]`; `hi` may be `∞`.
+    pub fn intervals(&self) -> &[(f64, f64)] {
+        &self.ends[..self.len]
+    }
+
+    /// Appends `[lo, hi]` above the others, merging it with the last when
+    /// they touch.
+    fn push(&mut self, lo: f64, hi: f64) {
+        match self.len.checked_sub(1).map(|k| &mut self.ends[k]) {
+            Some(last) if last.1 >= lo => last.1 = last.1.max(hi),
+            _ if self.len < MAX_INTERVALS => {
+                self.ends[self.len] = (lo, hi);
+                self.len += 1;
             }
-        } else {
-            SpinSet::empty()
+            _ => {}
         }
     }
 
     /// Whether no spin is in the set.
     pub fn is_empty(&self) -> bool {
-        self.intervals.is_empty()
+        self.len == 0
     }
 
     /// The smallest member.
     pub fn min(&self) -> Option<f64> {
-        self.intervals.first().map(|iv| iv.0)
+        self.intervals().first().map(|iv| iv.0)
     }
 
     /// The interval holding `s`, if any.
     pub fn interval_of(&self, s: f64) -> Option<(f64, f64)> {
-        self.intervals
+        self.intervals()
             .iter()
             .copied()
             .find(|&(lo, hi)| lo <= s && s <= hi)
@@ -75,21 +102,34 @@ impl SpinSet {
 
     /// The spins in both sets.
     pub fn intersect(&self, other: &SpinSet) -> SpinSet {
-        let mut out = Vec::new();
+        let mut out = SpinSet::empty();
+        let (a, b) = (self.intervals(), other.intervals());
         let (mut i, mut j) = (0, 0);
-        while i < self.intervals.len() && j < other.intervals.len() {
-            let (a, b) = (self.intervals[i], other.intervals[j]);
-            let (lo, hi) = (a.0.max(b.0), a.1.min(b.1));
+        while i < a.len() && j < b.len() {
+            let (x, y) = (a[i], b[j]);
+            let (lo, hi) = (x.0.max(y.0), x.1.min(y.1));
             if lo <= hi {
-                out.push((lo, hi));
+                out.push(lo, hi);
             }
-            if a.1 < b.1 {
+            if x.1 < y.1 {
                 i += 1;
             } else {
                 j += 1;
             }
         }
-        SpinSet { intervals: out }
+        out
+    }
+
+    /// Keeps the intervals for which `keep` holds.
+    fn retain(&mut self, mut keep: impl FnMut(&(f64, f64)) -> bool) {
+        let mut kept = SpinSet::empty();
+        for iv in self.intervals() {
+            if keep(iv) {
+                kept.ends[kept.len] = *iv;
+                kept.len += 1;
+            }
+        }
+        *self = kept;
     }
 }
 
@@ -135,7 +175,7 @@ fn spins_meeting<const N: usize>(
     }
     if classify {
         let quartic_at = |s: f64| family::lateral(inertias, flight, u, s);
-        set.intervals.retain(|&(lo, hi)| {
+        set.retain(|&(lo, hi)| {
             let inside = if hi.is_finite() {
                 0.5 * (lo + hi)
             } else {
@@ -153,86 +193,94 @@ fn positive_part<const N: usize>(p: &SpinPoly<N>, strict: bool) -> SpinSet {
         let v = p.eval(s);
         if strict { v > 0.0 } else { v >= 0.0 }
     };
-    let mut cuts: Vec<f64> = real_roots(p).into_iter().filter(|&r| r > 0.0).collect();
+    let (mut cuts, count) = real_roots(p);
+    let cuts = &mut cuts[..count];
     cuts.sort_by(f64::total_cmp);
-    cuts.dedup();
-    let mut intervals: Vec<(f64, f64)> = Vec::new();
+    let mut set = SpinSet::empty();
     let mut from = 0.0;
-    for end in cuts.iter().copied().chain([f64::INFINITY]) {
+    for end in cuts
+        .iter()
+        .copied()
+        .filter(|&r| r > 0.0)
+        .chain([f64::INFINITY])
+    {
+        if end <= from {
+            continue;
+        }
         let inside = if end.is_finite() {
             0.5 * (from + end)
         } else {
             2.0 * from + 1.0
         };
         if holds(inside) {
-            match intervals.last_mut() {
-                Some(last) if last.1 == from => last.1 = end,
-                _ => intervals.push((from, end)),
-            }
+            set.push(from, end);
         }
         from = end;
     }
     // A root at 0 with the condition holding just above it: s = 0 itself
     // belongs only where the condition holds there.
-    if let Some(first) = intervals.first_mut()
-        && first.0 == 0.0
-        && !holds(0.0)
-    {
-        first.0 = f64::MIN_POSITIVE;
+    if set.len > 0 && set.ends[0].0 == 0.0 && !holds(0.0) {
+        set.ends[0].0 = f64::MIN_POSITIVE;
     }
-    SpinSet { intervals }
+    set
 }
 
-/// The real roots of `p` (with repetition possible), by the stable
-/// quadratic formula up to degree 2 and from the companion matrix above.
-fn real_roots<const N: usize>(p: &SpinPoly<N>) -> Vec<f64> {
+/// The real roots of `p`, at most `N − 1` (with repetition possible), by
+/// the stable quadratic formula up to degree 2 and from the companion
+/// matrix above.
+fn real_roots<const N: usize>(p: &SpinPoly<N>) -> ([f64; N], usize) {
+    let mut out = [0.0; N];
     let c = &p.coeffs;
-    match p.degree() {
-        0 => Vec::new(),
-        1 => vec![-c[0] / c[1]],
+    let count = match p.degree() {
+        0 => 0,
+        1 => {
+            out[0] = -c[0] / c[1];
+            1
+        }
         2 => {
             let (a, b, k) = (c[2], c[1], c[0]);
             let disc = b * b - 4.0 * a * k;
             if disc < 0.0 {
-                return Vec::new();
+                0
+            } else {
+                let q = -0.5 * (b + b.signum() * disc.sqrt());
+                if q == 0.0 {
+                    1
+                } else {
+                    out[0] = q / a;
+                    out[1] = k / q;
+                    2
+                }
             }
-            let q = -0.5 * (b + b.signum() * disc.sqrt());
-            if q == 0.0 {
-                return vec![0.0];
-            }
-            vec![q / a, k / q]
         }
         _ => {
             let coeffs = p.highest_first();
             let Ok(roots) = stability::try_roots(&coeffs) else {
-                return Vec::new();
+                return (out, 0);
             };
             let poly = Poly::new(coeffs);
             let slope = poly.derivative();
-            roots
+            let mut n = 0;
+            for r in roots
                 .iter()
                 .filter(|r| r.value.im.abs() <= 1e-7 * r.value.norm().max(1e-300))
-                .map(|r| {
-                    // Newton on the real polynomial sharpens the real part.
-                    let mut x = r.value.re;
-                    for _ in 0..3 {
-                        let d = slope.eval(x);
-                        if d == 0.0 {
-                            break;
-                        }
-                        x -= poly.eval(x) / d;
+            {
+                // Newton on the real polynomial sharpens the real part.
+                let mut x = r.value.re;
+                for _ in 0..3 {
+                    let d = slope.eval(x);
+                    if d == 0.0 {
+                        break;
                     }
-                    x
-                })
-                .collect()
+                    x -= poly.eval(x) / d;
+                }
+                out[n] = x;
+                n += 1;
+            }
+            n
         }
-    }
-}
-
-/// Lifts a number into the ring of spin polynomials (for callers that
-/// build conditions themselves).
-pub fn constant<const N: usize>(x: f64) -> SpinPoly<N> {
-    SpinPoly::from_f64(x)
+    };
+    (out, count)
 }
 
 #[cfg(test)]
@@ -289,14 +337,14 @@ mod tests {
                 // Away from the set's ends (where rounding may decide),
                 // membership must agree with the direct verdict.
                 let top = set
-                    .intervals
+                    .intervals()
                     .iter()
                     .map(|iv| if iv.1.is_finite() { iv.1 } else { iv.0 })
                     .fold(1.0_f64, f64::max)
                     * 3.0;
                 for k in 0..=600 {
                     let s = top * k as f64 / 600.0;
-                    let near_end = set.intervals.iter().any(|&(lo, hi)| {
+                    let near_end = set.intervals().iter().any(|&(lo, hi)| {
                         (s - lo).abs() <= 1e-6 * top || (s - hi).abs() <= 1e-6 * top
                     });
                     if near_end {
@@ -322,8 +370,8 @@ mod tests {
         }
         .region(&scales);
         let set = feasible_spins(&inertias, &f, u, &region);
-        assert_eq!(set.intervals.len(), 1, "{set:?}");
-        let (lo, hi) = set.intervals[0];
+        assert_eq!(set.intervals().len(), 1, "{set:?}");
+        let (lo, hi) = set.intervals()[0];
         assert!(lo > 0.0 && hi.is_finite());
         for s in [lo, hi] {
             let eta = stability::quartic_eta(&family::lateral(&inertias, &f, u, s).a);
@@ -333,15 +381,18 @@ mod tests {
 
     #[test]
     fn sets_intersect_interval_by_interval() {
-        let a = SpinSet {
-            intervals: vec![(0.0, 1.0), (2.0, 5.0)],
+        let set = |ivs: &[(f64, f64)]| {
+            let mut s = SpinSet::empty();
+            for &(lo, hi) in ivs {
+                s.push(lo, hi);
+            }
+            s
         };
-        let b = SpinSet {
-            intervals: vec![(0.5, 3.0), (4.0, f64::INFINITY)],
-        };
+        let a = set(&[(0.0, 1.0), (2.0, 5.0)]);
+        let b = set(&[(0.5, 3.0), (4.0, f64::INFINITY)]);
         assert_eq!(
-            a.intersect(&b).intervals,
-            vec![(0.5, 1.0), (2.0, 3.0), (4.0, 5.0)]
+            a.intersect(&b).intervals(),
+            &[(0.5, 1.0), (2.0, 3.0), (4.0, 5.0)]
         );
         assert!(a.intersect(&SpinSet::empty()).is_empty());
         assert_eq!(SpinSet::up_to(2.0).intersect(&a).min(), Some(0.0));

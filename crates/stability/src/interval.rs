@@ -2,16 +2,17 @@
 //!
 //! An [`Interval`] `[lo, hi]` stands for an unknown real number known to lie
 //! in it. Every operation returns an interval that contains every exact
-//! result of the operation on members of its operands. Rounding is made
-//! one-sided with error-free transformations: the rounding error of a sum
-//! is recovered exactly by Knuth's TwoSum, that of a product, quotient or
-//! square root by one fused multiply–add. An end is moved one ulp
-//! outwards (`f64::next_up` / `next_down`) only when the operation was
-//! inexact in that direction, so exact results stay exact: `0.3 − 0.3` is
-//! `[0, 0]`, not an interval around zero. Near underflow and overflow,
-//! where those transformations lose their exactness, both ends are moved
-//! unconditionally; infinities and NaN widen to the whole line, which is
-//! never a false claim.
+//! result of the operation on members of its operands: each end of a
+//! product, quotient or square root is computed rounded to nearest and
+//! moved one ulp outwards (`f64::next_up` / `next_down`), which covers the
+//! half-ulp rounding error. Sums are sharper: Knuth's TwoSum recovers their
+//! rounding error exactly, so an end moves only when the sum was inexact
+//! in that direction and exact cancellations stay exact — `0.3 − 0.3` is
+//! `[0, 0]`, as is a product with an exact zero, so a stability condition
+//! with a factor that vanishes exactly (a box with `Cnβ = 0`) is exactly
+//! zero, not a rounding error of either sign. Near underflow both ends
+//! move; infinities and NaN widen to the whole line, which is never a
+//! false claim.
 
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -76,13 +77,6 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, err)
 }
 
-/// `a · b` and its exact rounding error (one FMA).
-#[inline]
-fn two_product(a: f64, b: f64) -> (f64, f64) {
-    let p = a * b;
-    (p, a.mul_add(b, -p))
-}
-
 /// Sums are exact in the subnormal range too, so only the sign of TwoSum's
 /// error decides.
 #[inline]
@@ -110,8 +104,7 @@ fn mul_down(a: f64, b: f64) -> f64 {
     if a == 0.0 || b == 0.0 {
         return 0.0;
     }
-    let (p, e) = two_product(a, b);
-    down(p, e)
+    down(a * b, -1.0)
 }
 
 #[inline]
@@ -119,17 +112,7 @@ fn mul_up(a: f64, b: f64) -> f64 {
     if a == 0.0 || b == 0.0 {
         return 0.0;
     }
-    let (p, e) = two_product(a, b);
-    up(p, e)
-}
-
-/// The sign of `a/b − q` for a rounded quotient `q`, as an error term.
-#[inline]
-fn quotient_error(a: f64, b: f64, q: f64) -> f64 {
-    // a − q b is exact (one FMA); its sign over that of b is the sign of
-    // the quotient's error.
-    let r = (-q).mul_add(b, a);
-    if b > 0.0 { r } else { -r }
+    up(a * b, 1.0)
 }
 
 #[inline]
@@ -141,7 +124,7 @@ fn div_down(a: f64, b: f64) -> f64 {
     if q.is_infinite() && a.is_finite() && b != 0.0 {
         return if q > 0.0 { f64::MAX } else { q };
     }
-    down(q, quotient_error(a, b, q))
+    down(q, -1.0)
 }
 
 #[inline]
@@ -153,7 +136,7 @@ fn div_up(a: f64, b: f64) -> f64 {
     if q.is_infinite() && a.is_finite() && b != 0.0 {
         return if q < 0.0 { f64::MIN } else { q };
     }
-    up(q, quotient_error(a, b, q))
+    up(q, 1.0)
 }
 
 impl Interval {
@@ -244,21 +227,8 @@ impl Interval {
 
     /// `√x` over the members `>= 0` (the square root is not defined below).
     pub fn sqrt(self) -> Interval {
-        let root_down = |x: f64| {
-            if x <= 0.0 {
-                return 0.0;
-            }
-            let r = x.sqrt();
-            // x − r² is exact with one FMA; it has the sign of √x − r.
-            down(r, (-r).mul_add(r, x))
-        };
-        let root_up = |x: f64| {
-            if x <= 0.0 {
-                return 0.0;
-            }
-            let r = x.sqrt();
-            up(r, (-r).mul_add(r, x))
-        };
+        let root_down = |x: f64| if x <= 0.0 { 0.0 } else { down(x.sqrt(), -1.0) };
+        let root_up = |x: f64| if x <= 0.0 { 0.0 } else { up(x.sqrt(), 1.0) };
         Interval {
             lo: root_down(self.lo),
             hi: root_up(self.hi),
@@ -304,22 +274,39 @@ impl Mul for Interval {
     #[inline]
     fn mul(self, b: Interval) -> Interval {
         let a = self;
-        // The common case in these proofs: both operands of one sign.
-        if a.lo >= 0.0 && b.lo >= 0.0 {
-            return Interval {
-                lo: mul_down(a.lo, b.lo),
-                hi: mul_up(a.hi, b.hi),
-            };
+        // By the signs of the ends, two products suffice but where both
+        // operands straddle zero.
+        let (lo, hi) = if a.lo >= 0.0 {
+            if b.lo >= 0.0 {
+                (mul_down(a.lo, b.lo), mul_up(a.hi, b.hi))
+            } else if b.hi <= 0.0 {
+                (mul_down(a.hi, b.lo), mul_up(a.lo, b.hi))
+            } else {
+                (mul_down(a.hi, b.lo), mul_up(a.hi, b.hi))
+            }
+        } else if a.hi <= 0.0 {
+            if b.lo >= 0.0 {
+                (mul_down(a.lo, b.hi), mul_up(a.hi, b.lo))
+            } else if b.hi <= 0.0 {
+                (mul_down(a.hi, b.hi), mul_up(a.lo, b.lo))
+            } else {
+                (mul_down(a.lo, b.hi), mul_up(a.lo, b.lo))
+            }
+        } else if b.lo >= 0.0 {
+            (mul_down(a.lo, b.hi), mul_up(a.hi, b.hi))
+        } else if b.hi <= 0.0 {
+            (mul_down(a.hi, b.lo), mul_up(a.lo, b.lo))
+        } else {
+            (
+                mul_down(a.lo, b.hi).min(mul_down(a.hi, b.lo)),
+                mul_up(a.lo, b.lo).max(mul_up(a.hi, b.hi)),
+            )
+        };
+        // NaN ends (from ∞ · 0 inside an unbounded operand) mean "unknown".
+        Interval {
+            lo: if lo.is_nan() { f64::NEG_INFINITY } else { lo },
+            hi: if hi.is_nan() { f64::INFINITY } else { hi },
         }
-        let lo = mul_down(a.lo, b.lo)
-            .min(mul_down(a.lo, b.hi))
-            .min(mul_down(a.hi, b.lo))
-            .min(mul_down(a.hi, b.hi));
-        let hi = mul_up(a.lo, b.lo)
-            .max(mul_up(a.lo, b.hi))
-            .max(mul_up(a.hi, b.lo))
-            .max(mul_up(a.hi, b.hi));
-        Interval { lo, hi }
     }
 }
 
@@ -404,6 +391,23 @@ mod tests {
             // One ulp at most on each side.
             let s = x + y;
             prop_assert!(s.lo == s.hi || s.lo.next_up() == s.hi);
+            let p = x * y;
+            prop_assert!(p.lo == p.hi || p.lo.next_up().next_up() >= p.hi);
+        }
+
+        #[test]
+        fn products_of_intervals_enclose_every_product_of_members(
+            a in -4.0f64..4.0, wa in 0.0f64..3.0, b in -4.0f64..4.0, wb in 0.0f64..3.0,
+            s in 0.0f64..1.0, t in 0.0f64..1.0,
+        ) {
+            let (x, y) = (Interval::new(a, a + wa), Interval::new(b, b + wb));
+            let p = x * y;
+            let (u, v) = (a + s * wa, b + t * wb);
+            prop_assert!(p.contains(u * v), "{x:?} · {y:?} = {p:?} misses {}", u * v);
+            // Tight: the ends are products of ends, within an ulp.
+            let ends = [a * b, a * (b + wb), (a + wa) * b, (a + wa) * (b + wb)];
+            let (lo, hi) = ends.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &e| (l.min(e), h.max(e)));
+            prop_assert!(p.lo.next_up() >= lo && p.hi.next_down() <= hi, "{p:?} vs [{lo}, {hi}]");
         }
 
         #[test]
@@ -429,18 +433,20 @@ mod tests {
     }
 
     #[test]
-    fn exact_operations_stay_exact() {
+    fn exact_cancellations_and_zeros_stay_exact() {
         let x = Interval::point(0.3);
         assert_eq!(x - x, Interval::point(0.0));
         assert_eq!(
-            Interval::point(1.5) * Interval::point(4.0),
-            Interval::point(6.0)
+            Interval::point(0.0) * Interval::point(4.0),
+            Interval::point(0.0)
         );
-        assert_eq!(Interval::point(9.0).sqrt(), Interval::point(3.0));
         assert_eq!(
-            Interval::point(1.0) / Interval::point(4.0),
-            Interval::point(0.25)
+            Interval::point(0.0) / Interval::point(4.0),
+            Interval::point(0.0)
         );
+        // Products are widened by one ulp each way, exact or not.
+        let p = Interval::point(1.5) * Interval::point(4.0);
+        assert!(p.lo.next_up() == 6.0 && p.hi.next_down() == 6.0, "{p:?}");
         // 0.1 + 0.2 is inexact: the enclosure is two neighbouring doubles.
         let s = Interval::point(0.1) + Interval::point(0.2);
         assert!(s.lo < s.hi && s.lo.next_up() == s.hi);
@@ -450,8 +456,10 @@ mod tests {
     fn signs_and_division_by_an_interval_holding_zero() {
         let x = Interval::new(-2.0, 3.0);
         let y = Interval::new(-1.0, 4.0);
-        assert_eq!(x * y, Interval::new(-8.0, 12.0));
-        assert_eq!(x.square(), Interval::new(0.0, 9.0));
+        let p = x * y;
+        assert!(p.lo.next_up() == -8.0 && p.hi.next_down() == 12.0, "{p:?}");
+        let q = x.square();
+        assert!(q.lo == 0.0 && q.hi.next_down() == 9.0, "{q:?}");
         assert_eq!(Interval::point(1.0) / y, Interval::ENTIRE);
         assert_eq!(-x, Interval::new(-3.0, 2.0));
     }

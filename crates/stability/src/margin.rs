@@ -171,6 +171,11 @@ pub fn hurwitz_margin(a: &[f64]) -> HurwitzMargin {
 /// If `a` is empty.
 #[track_caller]
 pub fn decay_rate(a: &[f64]) -> f64 {
+    if let Ok(quartic) = <&[f64; 5]>::try_from(a)
+        && let Some(roots) = crate::roots::quartic_roots(quartic)
+    {
+        return -roots.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+    }
     match try_roots(a) {
         // Roots come least stable first.
         Ok(roots) => roots.first().map_or(f64::INFINITY, |root| -root.value.re),
@@ -189,6 +194,14 @@ pub fn decay_rate(a: &[f64]) -> f64 {
 /// If `a` is empty.
 #[track_caller]
 pub fn min_damping(a: &[f64]) -> f64 {
+    if let Ok(quartic) = <&[f64; 5]>::try_from(a)
+        && let Some(roots) = crate::roots::quartic_roots(quartic)
+    {
+        return roots
+            .iter()
+            .map(|z| crate::roots::Root::new(*z).damping_ratio)
+            .fold(f64::INFINITY, f64::min);
+    }
     match try_roots(a) {
         Ok(roots) => roots
             .iter()

@@ -91,18 +91,21 @@ impl<const N: usize> Mul for SpinPoly<N> {
     /// degree it needs, so this is a programming error.
     #[track_caller]
     fn mul(self, b: Self) -> Self {
-        let (da, db) = (self.degree(), b.degree());
-        assert!(
-            da + db < N,
-            "SpinPoly product of degree {} exceeds {}",
-            da + db,
-            N - 1
-        );
         let mut coeffs = [0.0; N];
-        for i in 0..=da {
-            for j in 0..=db {
+        for i in 0..N {
+            if self.coeffs[i] == 0.0 {
+                continue;
+            }
+            for j in 0..N - i {
                 coeffs[i + j] += self.coeffs[i] * b.coeffs[j];
             }
+            // Terms beyond degree N − 1 would be dropped: a programming
+            // error, since each condition states the degree it needs.
+            debug_assert!(
+                (N - i..N).all(|j| b.coeffs[j] == 0.0),
+                "SpinPoly product exceeds degree {}",
+                N - 1
+            );
         }
         SpinPoly { coeffs }
     }

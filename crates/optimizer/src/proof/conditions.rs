@@ -16,21 +16,39 @@ use super::search::{BoxTest, Cell, Enclosure, PointVerdict};
 /// Each condition's value, divided by its scale where it has one (the
 /// scale is positive wherever the other conditions hold; where it is not
 /// shown positive the quotient is unbounded and proves nothing).
-fn normalised<T: Real>(conditions: &Conditions<T>) -> Vec<T> {
-    conditions
-        .as_slice()
-        .iter()
-        .map(|c| match c.scale {
-            Some(scale) => c.value / scale,
-            None => c.value,
-        })
-        .collect()
+fn normalised<T: Real>(conditions: &Conditions<T>) -> impl Iterator<Item = T> + '_ {
+    conditions.as_slice().iter().map(|c| match c.scale {
+        Some(scale) => c.value / scale,
+        None => c.value,
+    })
+}
+
+/// The conditions' verdict at a point, in interval arithmetic.
+fn verdict_of(conditions: &Conditions<Interval>) -> PointVerdict {
+    let mut verdict = PointVerdict::Holds;
+    for (c, v) in conditions.as_slice().iter().zip(normalised(conditions)) {
+        let (fails, holds) = if c.strict {
+            (v.hi <= 0.0, v.lo > 0.0)
+        } else {
+            (v.hi < 0.0, v.lo >= 0.0)
+        };
+        if fails {
+            return PointVerdict::Fails;
+        }
+        if !holds {
+            verdict = PointVerdict::Unknown;
+        }
+    }
+    verdict
 }
 
 pub(crate) struct ConditionTest<'a, S: QuarticSource> {
     pub source: &'a S,
     pub region: Region,
     pub strict: u32,
+    /// The verdict at the centre of the last box enclosed, which the
+    /// search asks for next.
+    centre: Option<((f64, f64), PointVerdict)>,
 }
 
 impl<'a, S: QuarticSource> ConditionTest<'a, S> {
@@ -53,6 +71,7 @@ impl<'a, S: QuarticSource> ConditionTest<'a, S> {
             source,
             region,
             strict,
+            centre: None,
         }
     }
 }
@@ -67,41 +86,33 @@ impl<S: QuarticSource> BoxTest for ConditionTest<'_, S> {
             Dual::<2>::variable(0, cell.delta),
             Dual::variable(1, cell.u),
         );
-        let centre = normalised(&self.region.conditions(&at_centre));
-        let natural = normalised(&self.region.conditions(&over_box));
+        let (centre, natural) = (
+            self.region.conditions(&at_centre),
+            self.region.conditions(&over_box),
+        );
         let offsets = [
             cell.delta - Interval::point(cd),
             cell.u - Interval::point(cu),
         ];
+        self.centre = Some(((cd, cu), verdict_of(&centre)));
         let mut e = Enclosure::new(self.strict);
-        for (c, n) in centre.iter().zip(&natural) {
+        for (c, n) in normalised(&centre).zip(normalised(&natural)) {
             let g = n.gradient;
-            let mean_value = *c + g[0] * offsets[0] + g[1] * offsets[1];
+            let mean_value = c + g[0] * offsets[0] + g[1] * offsets[1];
             e.push(n.value.intersect(mean_value).unwrap_or(n.value), g);
         }
         Some(e)
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
+        if let Some((at, verdict)) = self.centre.take()
+            && at == (delta, u)
+        {
+            return verdict;
+        }
         let q = self
             .source
             .quartic(Interval::point(delta), Interval::point(u));
-        let conditions = self.region.conditions(&q);
-        let values = normalised(&conditions);
-        let mut verdict = PointVerdict::Holds;
-        for (c, v) in conditions.as_slice().iter().zip(values) {
-            let (fails, holds) = if c.strict {
-                (v.hi <= 0.0, v.lo > 0.0)
-            } else {
-                (v.hi < 0.0, v.lo >= 0.0)
-            };
-            if fails {
-                return PointVerdict::Fails;
-            }
-            if !holds {
-                verdict = PointVerdict::Unknown;
-            }
-        }
-        verdict
+        verdict_of(&self.region.conditions(&q))
     }
 }

@@ -14,8 +14,10 @@
 //!   Each is enclosed by interval evaluation and by the mean-value form
 //!   (centre value plus an interval gradient times the box's half-widths),
 //!   whose excess shrinks with the square of the box's width. Every
-//!   condition is affine in `u`, so it is decided on the two cable limits;
-//!   where it is monotone in δ too, at a single corner, exactly.
+//!   condition is affine in `u` (or, for `η − c`, a ratio of affine
+//!   functions with a positive denominator), so it is decided on the two
+//!   cable limits, one-dimensional problems in δ; where it is monotone in
+//!   δ too, at a single corner, exactly.
 //!   The decay rate is tested the same way on the shifted quartic
 //!   `p(λ − σ)`.
 //! * **Roots** ([`roots`]), for the damping ratio: each root enclosed by
@@ -196,9 +198,30 @@ impl Prover {
             u: self.inverse_length,
         };
         let (verdict, boxes) = match *region {
+            // Each Hurwitz condition is affine in u, or (η − c) a ratio of
+            // affine functions of u whose denominator a1a2a3 is positive
+            // wherever a2 is at both ends: its least value over a line of
+            // constant δ is at one of the two cable limits. So the two
+            // edges decide the whole envelope.
+            Region::Hurwitz { .. } => {
+                let mut test = ConditionTest::new(&source, *region);
+                let edge = |u: f64| Cell {
+                    delta: whole.delta,
+                    u: Interval::point(u),
+                };
+                let (first, used) = run(&mut test, edge(whole.u.lo), budget);
+                match first {
+                    Verdict::Proven => {
+                        let (second, more) =
+                            run(&mut test, edge(whole.u.hi), budget.saturating_sub(used));
+                        (second, used + more)
+                    }
+                    other => (other, used),
+                }
+            }
             // The shifted quartic's conditions are cheaper to enclose than
-            // its roots, for the decay rate as for the margin itself.
-            Region::Hurwitz { .. } | Region::Decay { .. } => {
+            // its roots.
+            Region::Decay { .. } => {
                 let mut test = ConditionTest::new(&source, *region);
                 run(&mut test, whole, budget)
             }
@@ -235,13 +258,15 @@ impl Prover {
     }
 }
 
-fn run<T: search::BoxTest>(test: &mut T, whole: Cell, budget: u64) -> (Verdict, u64) {
+/// Proves the test on `cell` within `budget` boxes; widths are measured
+/// relative to `cell`.
+fn run<T: search::BoxTest>(test: &mut T, cell: Cell, budget: u64) -> (Verdict, u64) {
     let mut search = Search {
         test,
-        whole,
+        whole: cell,
         boxes: 0,
         budget,
     };
-    let verdict = search.prove(whole);
+    let verdict = search.prove(cell);
     (verdict, search.boxes)
 }

@@ -67,6 +67,7 @@ impl Enclosure {
 }
 
 /// What a test says at one point, in interval arithmetic.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum PointVerdict {
     /// Every condition holds there for certain.
     Holds,
@@ -121,7 +122,6 @@ impl<T: BoxTest> Search<'_, T> {
             return Verdict::Proven;
         }
         let (cd, cu) = cell.centre();
-        self.boxes += 1;
         match self.test.at_point(cd, cu) {
             PointVerdict::Fails => return Verdict::Refuted(Cell::point(cd, cu)),
             PointVerdict::Holds | PointVerdict::Unknown => {}

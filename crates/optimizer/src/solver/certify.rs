@@ -25,26 +25,45 @@ const BOUND_STEPS: [f64; 2] = [1e-10, 1e-6];
 /// reported bound, so they give up sooner than a proof of the requirement.
 const TIGHT_BUDGET: u64 = 2_000;
 
-impl Sizing<'_> {
-    /// The sampled worst case of a margin over the envelope.
-    fn worst_of(&self, f: &impl envelope::EnvelopeFn, grid: envelope::GridSize) -> EnvelopePoint {
-        let found = envelope::minimize(&self.problem.envelope, grid, f);
-        self.count(found.evaluations);
-        found.point
-    }
+/// A design proven on the whole envelope, or where it fails (`Some((δ, l))`)
+/// or `None` when it could be neither proven nor refuted.
+pub type Certified = Result<FrontPoint, Option<(f64, f64)>>;
 
+impl Sizing<'_> {
     /// Each margin's sampled worst case for one mode of a design: `η`, `σ`
-    /// and `ζ`.
+    /// and `ζ`. `η` is monotone in the cable length along every line of
+    /// constant δ (its conditions are affine in `1/l`), so its worst case
+    /// lies on a cable limit and is sought there; the root-based margins
+    /// on a coarse grid of the whole envelope, refined at its lowest point.
     pub fn mode_worst_cases(&self, mode: Mode, margins: &DesignMargins) -> [EnvelopePoint; 3] {
-        // Roots cost more than η: a coarser grid, still refined locally.
+        let env = &self.problem.envelope;
+        let count = |found: envelope::Minimum| {
+            self.count(found.evaluations);
+            found.point
+        };
+        let grid = self.settings.grid;
         let coarse = envelope::GridSize {
-            drag_to_weight: 9,
-            cable_length: 5,
+            drag_to_weight: grid.drag_to_weight.div_ceil(3).max(2),
+            cable_length: grid.cable_length.div_ceil(3).max(2),
         };
         [
-            self.worst_of(&margins.along(mode, Kind::Hurwitz), self.settings.grid),
-            self.worst_of(&margins.along(mode, Kind::DecayRate), coarse),
-            self.worst_of(&margins.along(mode, Kind::Damping), coarse),
+            count(envelope::minimize_on_cable_limits(
+                env,
+                grid.drag_to_weight,
+                &margins.along(mode, Kind::Hurwitz),
+            )),
+            count(envelope::minimize_refining(
+                env,
+                coarse,
+                1,
+                &margins.along(mode, Kind::DecayRate),
+            )),
+            count(envelope::minimize_refining(
+                env,
+                coarse,
+                1,
+                &margins.along(mode, Kind::Damping),
+            )),
         ]
     }
 
@@ -164,13 +183,24 @@ impl Sizing<'_> {
         report
     }
 
-    /// A front point from a design verified over the whole envelope.
-    pub fn front_point(&self, c: &Candidate) -> Option<FrontPoint> {
+    /// The front point of a design: its sampled worst cases and a proof of
+    /// every requirement over the whole envelope. A requirement that fails
+    /// gives the point where it does (`Err(Some(δ, l))`, to be learned); one
+    /// that can neither be proven nor refuted gives `Err(None)`.
+    pub fn front_point(&self, c: &Candidate) -> Certified {
         let wheel = self.wheel(c);
         let lateral = self.mode_report(Mode::Lateral, &wheel, &c.inertias, c.s);
         let longitudinal = self.mode_report(Mode::Longitudinal, &wheel, &c.inertias, c.s);
-        if !(lateral.met() && longitudinal.met()) {
-            return None;
+        if let Some(check) = lateral
+            .checks
+            .iter()
+            .chain(&longitudinal.checks)
+            .find(|check| !check.met())
+        {
+            return Err(match check.verdict {
+                Verdict::Fails(at) => Some((at.drag_to_weight, at.cable_length)),
+                _ => None,
+            });
         }
         let mass = self.problem.system.mass(&wheel);
         let bounds = &self.problem.wheel;
@@ -202,7 +232,7 @@ impl Sizing<'_> {
         } else if close(wheel.fraction, bounds.weight_fraction.hi) {
             active.push(Active::MaxFraction);
         }
-        Some(FrontPoint {
+        Ok(FrontPoint {
             wheel,
             wheel_weight: wheel.fraction * self.problem.system.load.weight,
             angular_momentum: mass.h,

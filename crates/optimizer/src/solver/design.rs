@@ -31,6 +31,7 @@ use argmin::solver::brent::BrentOpt;
 
 use super::exchange::{Check, EXCHANGE_ROUNDS};
 use super::sizing::{Candidate, CriticalPoint, Sizing};
+use super::solution::FrontPoint;
 
 /// Intervals a branch and bound may split before it stops with the gap it
 /// reached.
@@ -310,8 +311,28 @@ impl Sizing<'_> {
     }
 
     /// The minimum-energy design at `w` over the whole envelope, by the
-    /// exchange method; `None` when none is feasible (or provable).
+    /// exchange method, with its front point; `None` when none is feasible
+    /// (or provable).
     pub fn min_energy_verified(
+        &self,
+        set: &mut Vec<CriticalPoint>,
+        fraction: f64,
+        hint: Option<f64>,
+    ) -> Option<(BestAtWeight, FrontPoint)> {
+        for _ in 0..EXCHANGE_ROUNDS {
+            let best = self.best_over_radius(set, fraction, hint)?;
+            match self.verify(set, &best.candidate) {
+                Check::Holds(point) => return Some((best, *point)),
+                Check::Learned => continue,
+                Check::Unprovable => return None,
+            }
+        }
+        None
+    }
+
+    /// The minimum-energy design at `w` over the points of `set` and the
+    /// sampling grid (learning the grid's critical points), not yet proven.
+    pub fn min_energy_sampled(
         &self,
         set: &mut Vec<CriticalPoint>,
         fraction: f64,
@@ -319,10 +340,8 @@ impl Sizing<'_> {
     ) -> Option<BestAtWeight> {
         for _ in 0..EXCHANGE_ROUNDS {
             let best = self.best_over_radius(set, fraction, hint)?;
-            match self.verify(set, &best.candidate) {
-                Check::Holds => return Some(best),
-                Check::Learned => continue,
-                Check::Unprovable => return None,
+            if self.stands_sampled(set, &best.candidate) {
+                return Some(best);
             }
         }
         None

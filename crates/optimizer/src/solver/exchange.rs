@@ -11,19 +11,19 @@ use model::Mode;
 use model::family;
 use stability::quartic_delta3;
 
-use crate::proof::Outcome;
 use crate::requirement::Region;
 
 use super::sizing::{Candidate, CriticalPoint, Sizing};
+use super::solution::FrontPoint;
 
 /// Rounds of the exchange method before a weight is given up.
 pub(crate) const EXCHANGE_ROUNDS: usize = 60;
 
 /// What checking a candidate over the whole envelope found.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Check {
-    /// Every requirement of both modes is proven.
-    Holds,
+    /// Every requirement of both modes is proven: the front point.
+    Holds(Box<FrontPoint>),
     /// It fails somewhere; the points where it does were learned.
     Learned,
     /// A proof could neither succeed nor fail (a margin within rounding of
@@ -110,39 +110,24 @@ impl Sizing<'_> {
     }
 
     /// Checks `c` over the whole envelope: the grid, then a proof of every
-    /// requirement of both modes.
+    /// requirement of both modes, which makes it a front point.
     pub fn verify(&self, set: &mut Vec<CriticalPoint>, c: &Candidate) -> Check {
         if self.sampled_check(set, c) {
             return Check::Learned;
         }
-        let wheel = self.wheel(c);
-        let design = self.prover.enclose(&wheel);
-        let modes = [
-            (Mode::Lateral, &self.lateral),
-            (Mode::Longitudinal, &self.longitudinal),
-        ];
-        for (mode, regions) in modes {
-            for region in regions.iter() {
-                let report = self.prover.prove(mode, &design, region);
-                self.record_proof(report.boxes);
-                match report.outcome {
-                    Outcome::Proven => {}
-                    Outcome::Refuted {
-                        drag_to_weight,
-                        cable_length,
-                    } => {
-                        let p = self.point_at_length(drag_to_weight, cable_length);
-                        return if self.learn(set, p) {
-                            Check::Learned
-                        } else {
-                            Check::Unprovable
-                        };
-                    }
-                    Outcome::Undecided { .. } => return Check::Unprovable,
-                }
+        match self.front_point(c) {
+            Ok(point) => Check::Holds(Box::new(point)),
+            Err(Some((delta, l))) if self.learn(set, self.point_at_length(delta, l)) => {
+                Check::Learned
             }
+            Err(_) => Check::Unprovable,
         }
-        Check::Holds
+    }
+
+    /// Checks `c` on the sampling grid only, learning what it misses there:
+    /// whether it stands.
+    pub fn stands_sampled(&self, set: &mut Vec<CriticalPoint>, c: &Candidate) -> bool {
+        !self.sampled_check(set, c)
     }
 
     pub fn record_proof(&self, boxes: u64) {

@@ -26,16 +26,19 @@ use model::family::Inertias;
 use super::design::BestAtWeight;
 use super::exchange::{Check, EXCHANGE_ROUNDS};
 use super::sizing::{CriticalPoint, Sizing};
+use super::solution::FrontPoint;
 
 /// Boxes the branch and bound may split before it settles for the gap it
 /// reached.
 const BOX_BUDGET: usize = 20_000;
 
 /// The lightest design and how far it is shown to be the lightest.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub(crate) struct Lightest {
     /// The minimum-energy design at the lightest feasible weight.
     pub best: BestAtWeight,
+    /// Its front point.
+    pub point: FrontPoint,
     /// A weight fraction below which no design is feasible (proven by the
     /// branch and bound), when it ran.
     pub lower_bound: Option<f64>,
@@ -230,9 +233,10 @@ impl Sizing<'_> {
             }
             let best = self.best_over_radius(set, w, None)?;
             match self.verify(set, &best.candidate) {
-                Check::Holds => {
+                Check::Holds(point) => {
                     return Some(Lightest {
                         best,
+                        point: *point,
                         lower_bound: proven_below.filter(|_| self.monotone),
                     });
                 }

@@ -117,42 +117,79 @@ pub fn solve(
         *done += 1;
         progress.step(*done, total);
     };
-    let certified: Mutex<Vec<(usize, FrontPoint)>> = Mutex::new(Vec::new());
+    // The sweep runs in order, each design started from its neighbour's
+    // radius and checked on the sampling grid; each is then proven on
+    // another thread while the sweep goes on. A proof that finds a point
+    // the grid missed sends its weight back to be solved again, after the
+    // sweep, with that point learned.
+    let proven: Mutex<Vec<(usize, certify::Certified)>> =
+        Mutex::new(vec![(0, Ok(lightest.point.clone()))]);
+    let mut designs: Vec<(usize, f64, sizing::Candidate)> = Vec::new();
     let mut gaps: Vec<Option<f64>> = vec![lightest.best.gap];
+    step();
+    step();
     rayon::scope(|scope| {
-        let mut hint = None;
-        let mut last_energy = f64::INFINITY;
-        for (index, &w) in fractions.iter().enumerate() {
-            let design = if index == 0 {
-                Some(lightest.best)
-            } else {
-                sizing.min_energy_verified(&mut set, w, hint)
-            };
+        let mut hint = Some(lightest.best.candidate.radius);
+        let mut last_energy = lightest.best.candidate.energy;
+        for (index, &w) in fractions.iter().enumerate().skip(1) {
+            let design = sizing.min_energy_sampled(&mut set, w, hint);
             step();
-            let Some(best) = design else { continue };
+            let Some(best) = design else {
+                step();
+                continue;
+            };
             gaps.push(best.gap);
             let c = best.candidate;
             hint = Some(c.radius);
             // ε-constraint: a heavier wheel that needs no less energy is
             // dominated.
             if c.energy >= last_energy {
+                step();
                 continue;
             }
             last_energy = c.energy;
-            let (sizing, certified, step) = (&sizing, &certified, &step);
+            designs.push((index, w, c));
+            let (sizing, proven, step) = (&sizing, &proven, &step);
             scope.spawn(move |_| {
-                if let Some(point) = sizing.front_point(&c) {
-                    certified
-                        .lock()
-                        .expect("no panics hold the lock")
-                        .push((index, point));
-                }
+                let point = sizing.front_point(&c);
+                proven
+                    .lock()
+                    .expect("no panics hold the lock")
+                    .push((index, point));
                 step();
             });
         }
     });
-    let mut points = certified.into_inner().expect("no panics hold the lock");
+    let mut points: Vec<(usize, FrontPoint)> = Vec::new();
+    for (index, result) in proven.into_inner().expect("no panics hold the lock") {
+        match result {
+            Ok(point) => points.push((index, point)),
+            Err(at) => {
+                if let Some((delta, l)) = at {
+                    sizing.learn(&mut set, sizing.point_at_length(delta, l));
+                }
+                let Some(&(_, w, c)) = designs.iter().find(|d| d.0 == index) else {
+                    continue;
+                };
+                if let Some((_, point)) = sizing.min_energy_verified(&mut set, w, Some(c.radius)) {
+                    points.push((index, point));
+                }
+            }
+        }
+    }
     points.sort_by_key(|&(index, _)| index);
+    // A repaired point that needs more energy than a heavier one is
+    // dominated after all.
+    let mut kept: Vec<FrontPoint> = Vec::new();
+    for (_, point) in points.into_iter().rev() {
+        if kept
+            .last()
+            .is_none_or(|heavier| point.spin_energy > heavier.spin_energy)
+        {
+            kept.push(point);
+        }
+    }
+    kept.reverse();
     let optimality = match (sizing.monotone, lightest.lower_bound) {
         (true, Some(bound)) if gaps.iter().all(Option::is_some) => {
             let weight_gap = 1.0 - bound / lightest.best.candidate.fraction.max(f64::MIN_POSITIVE);
@@ -165,7 +202,7 @@ pub fn solve(
     };
     Ok(Solution {
         status: Status::Optimal,
-        points: points.into_iter().map(|(_, p)| p).collect(),
+        points: kept,
         optimality,
         info: info(&sizing, started, set.len()),
     })
@@ -184,7 +221,7 @@ pub fn design_at_weight(
     let mut set = sizing.corners();
     Ok(sizing
         .min_energy_verified(&mut set, fraction, None)
-        .and_then(|best| sizing.front_point(&best.candidate)))
+        .map(|(_, point)| point))
 }
 
 /// The lightest feasible wheel, certified like a front point, or the
@@ -197,9 +234,7 @@ pub fn lightest_design(
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
     Ok(match sizing.lightest(&mut set) {
-        Some(l) => sizing
-            .front_point(&l.best.candidate)
-            .ok_or_else(|| sizing.diagnose()),
+        Some(l) => Ok(l.point),
         None => Err(sizing.diagnose()),
     })
 }
