@@ -8,6 +8,7 @@
 
 pub mod cable;
 pub mod check;
+pub mod drive;
 pub mod envelope;
 pub mod error;
 pub mod margins;

@@ -16,6 +16,7 @@ use std::path::Path;
 use model::{Aero, Load, Mode, SlungLoad, Units, WheelShape};
 use toml::{Table, Value};
 
+use crate::drive::spec::{DriveSpec, Supply};
 use crate::error::ProblemError;
 use crate::requirement::{Kind, ModeRequirements, Requirement};
 use crate::shown::Shown;
@@ -101,6 +102,8 @@ pub struct Problem {
     pub stability: Requirements,
     /// Reporting of the front.
     pub front: FrontSettings,
+    /// The installed drive to size with the wheel (`[drive]`), if given.
+    pub drive: Option<DriveSpec>,
 }
 
 const TOP_KEYS: &[&str] = &[
@@ -112,6 +115,7 @@ const TOP_KEYS: &[&str] = &[
     "wheel",
     "stability",
     "front",
+    "drive",
 ];
 const LOAD_KEYS: &[&str] = &["length", "width", "height", "weight", "gyration"];
 const AERO_KEYS: &[&str] = &[
@@ -129,6 +133,20 @@ const WHEEL_KEYS: &[&str] = &["shape", "radius", "weight_fraction", "max_tip_spe
 const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal"];
 const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "half_time", "damping"];
 const FRONT_KEYS: &[&str] = &["points"];
+const DRIVE_KEYS: &[&str] = &[
+    "rim_density",
+    "rim_allowable_stress",
+    "poisson_ratio",
+    "motor_torque_density",
+    "motor_max_power",
+    "max_spin_up_time",
+    "supply",
+    "storage_specific_energy",
+    "drive_efficiency",
+    "housing_fraction",
+    "max_body_rate",
+    "max_bearing_moment",
+];
 
 /// Each Pareto point is a full energy minimisation; more than this is a
 /// typo, not a request.
@@ -179,6 +197,10 @@ impl Problem {
             Some(front) => read_front(&front.section(FRONT_KEYS)?)?,
             None => FrontSettings::default(),
         };
+        let drive = root
+            .optional("drive")
+            .map(|field| read_drive(&field.section(DRIVE_KEYS)?, wheel.shape))
+            .transpose()?;
         Ok(Problem {
             name,
             system: SlungLoad { units, load, aero },
@@ -186,6 +208,7 @@ impl Problem {
             wheel,
             stability,
             front,
+            drive,
         })
     }
 
@@ -444,6 +467,60 @@ fn read_front(front: &Section) -> Result<FrontSettings, ProblemError> {
         None => FrontSettings::default().points,
     };
     Ok(FrontSettings { points })
+}
+
+/// `[drive]`: every number positive unless said otherwise; the storage
+/// keys belong to `supply = "storage"` only, and `poisson_ratio` to a disk
+/// only, so that no value given is silently ignored.
+fn read_drive(drive: &Section, shape: WheelShape) -> Result<DriveSpec, ProblemError> {
+    let poisson_ratio = match (shape, drive.optional("poisson_ratio")) {
+        (WheelShape::Disk, _) => Some(
+            drive
+                .required("poisson_ratio")?
+                .number_where("a number in (-1, 0.5]", |nu| nu > -1.0 && nu <= 0.5)?,
+        ),
+        (WheelShape::Ring, None) => None,
+        (WheelShape::Ring, Some(field)) => {
+            return Err(field.error(
+                "only for wheel.shape = \"disk\": a thin ring's hoop stress does not depend on it",
+            ));
+        }
+    };
+    let supply_field = drive.required("supply")?;
+    let supply_name = supply_field.one_of(&["storage", "aircraft"], |name| name)?;
+    let storage_keys = ["storage_specific_energy", "drive_efficiency"];
+    let supply = if supply_name == "storage" {
+        Supply::Storage {
+            specific_energy: drive.required(storage_keys[0])?.positive()?,
+            efficiency: drive
+                .required(storage_keys[1])?
+                .number_where("a number in (0, 1]", |eta| eta > 0.0 && eta <= 1.0)?,
+        }
+    } else {
+        if let Some(field) = storage_keys.iter().find_map(|key| drive.optional(key)) {
+            return Err(field.error(
+                "only for supply = \"storage\": with \"aircraft\" no energy is carried",
+            ));
+        }
+        Supply::Aircraft
+    };
+    Ok(DriveSpec {
+        rim_density: drive.required("rim_density")?.positive()?,
+        rim_allowable_stress: drive.required("rim_allowable_stress")?.positive()?,
+        poisson_ratio,
+        motor_torque_density: drive.required("motor_torque_density")?.positive()?,
+        motor_max_power: drive.required("motor_max_power")?.positive()?,
+        max_spin_up_time: drive.required("max_spin_up_time")?.positive()?,
+        supply,
+        housing_fraction: drive
+            .required("housing_fraction")?
+            .number_where("a number >= 0", |f| f >= 0.0)?,
+        max_body_rate: drive.required("max_body_rate")?.positive()?,
+        max_bearing_moment: drive
+            .optional("max_bearing_moment")
+            .map(|field| field.positive())
+            .transpose()?,
+    })
 }
 
 /// A TOML parse error at its 1-based line and column.
