@@ -1,8 +1,12 @@
 //! `solve`: the Pareto front, written as front.json, front.csv and front.svg,
-//! and the page report.html.
+//! and the page report.html; with `[drive]`, the front of installed weight
+//! against spin-up time (front.json, front.csv and front.svg).
+
+use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use optimizer::problem::{MAX_FRONT_POINTS, MIN_FRONT_POINTS};
+use optimizer::drive::{DriveSettings, DriveSpec, DriveStatus};
+use optimizer::problem::{MAX_FRONT_POINTS, MIN_FRONT_POINTS, Problem};
 use optimizer::{SolveSettings, Status};
 use report::RunId;
 
@@ -41,6 +45,9 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
             .context("--threads: cannot start the worker threads")?;
     }
     let dir = out_dir(&args.out, &args.problem);
+    if let Some(spec) = &problem.drive {
+        return drive(&problem, spec, settings.points, &dir, args.quiet);
+    }
     let progress = Progress::new(args.quiet);
     let solution = optimizer::solve(&problem, &settings, &|done, total| {
         progress.update(done, total)
@@ -98,4 +105,47 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
         }
     }
     Ok(outcome)
+}
+
+/// The drive front: written and exit 0 when found, written and exit 1
+/// when infeasible, an error (nothing written) when it did not converge.
+fn drive(
+    problem: &Problem,
+    spec: &DriveSpec,
+    points: usize,
+    dir: &Path,
+    quiet: bool,
+) -> Result<Outcome> {
+    let settings = DriveSettings {
+        points,
+        ..DriveSettings::for_problem(problem)
+    };
+    let solution = optimizer::drive::solve(problem, spec, &settings)?;
+    if let DriveStatus::Stalled(stage, stall) = solution.status {
+        bail!("{}", report::drive::stall_message(stage, stall));
+    }
+    let files = vec![
+        ("front.json", report::drive::drive_json(problem, &solution)),
+        ("front.csv", report::drive::drive_csv(&solution)),
+        (
+            "front.svg",
+            report::drive::drive_svg(problem, &solution)?.into_bytes(),
+        ),
+    ];
+    let written = write_outputs(dir, files)?;
+    let optimal = solution.status == DriveStatus::Optimal;
+    if !quiet || !optimal {
+        let mut text = report::drive::drive_table(problem, &solution);
+        if !quiet {
+            for path in &written {
+                push_line!(text, "wrote {}", path.display());
+            }
+        }
+        emit(&text)?;
+    }
+    Ok(if optimal {
+        Outcome::Success
+    } else {
+        Outcome::Negative
+    })
 }

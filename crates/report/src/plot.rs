@@ -258,7 +258,7 @@ where
 
 /// A figure that has no data to show: the title, a headline and a message
 /// wrapped into lines.
-fn draw_message(
+pub(crate) fn draw_message(
     figure: &Figure,
     title: &str,
     headline: &str,

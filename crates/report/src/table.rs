@@ -12,13 +12,13 @@ use crate::text::{prose, significant, wrap};
 /// apart; the files keep full precision.
 const TABLE_DIGITS: u32 = 4;
 /// Width a diagnosis is wrapped to.
-const MESSAGE_WIDTH: usize = 100;
+pub(crate) const MESSAGE_WIDTH: usize = 100;
 /// Spaces between columns.
 const GAP: &str = "  ";
 
 /// `TABLE_DIGITS` significant digits, but whole numbers keep every digit:
 /// `279729`, not `279700`, which would look exact.
-fn table_number(x: f64) -> String {
+pub(crate) fn table_number(x: f64) -> String {
     let whole = 10f64.powi(TABLE_DIGITS as i32 - 1)..1e9;
     if whole.contains(&x.abs()) {
         format!("{x:.0}")
@@ -140,24 +140,32 @@ pub fn unmet_requirements(problem: &Problem, solution: &Solution) -> Vec<String>
 
 fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
     let columns = columns(problem);
-    let cells: Vec<Vec<String>> = points
+    let headers: Vec<String> = columns.iter().map(|c| c.header.clone()).collect();
+    let rows: Vec<(Vec<String>, String)> = points
         .iter()
         .map(|point| {
-            columns
+            let cells = columns
                 .iter()
                 .map(|column| table_number((column.value)(point)))
-                .collect()
+                .collect();
+            let active: Vec<&str> = point.active.iter().map(|active| active.name()).collect();
+            (cells, active.join(", "))
         })
         .collect();
+    aligned_table(&headers, &rows)
+}
+
+/// Numbers right-aligned under their headers, then an `active` column of
+/// free text; one line per row, each ending in a newline.
+pub(crate) fn aligned_table(headers: &[String], rows: &[(Vec<String>, String)]) -> String {
     // Widths in characters, not bytes: the headers hold `ω` and `·`.
-    let widths: Vec<usize> = columns
+    let widths: Vec<usize> = headers
         .iter()
         .enumerate()
-        .map(|(k, column)| {
-            cells
-                .iter()
-                .map(|row| row[k].chars().count())
-                .chain([column.header.chars().count()])
+        .map(|(k, header)| {
+            rows.iter()
+                .map(|(cells, _)| cells[k].chars().count())
+                .chain([header.chars().count()])
                 .max()
                 .unwrap_or(0)
         })
@@ -173,19 +181,9 @@ fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
             .to_owned()
             + "\n"
     };
-    let mut table = line(
-        columns
-            .iter()
-            .map(|column| column.header.as_str())
-            .collect(),
-        "active",
-    );
-    for (point, row) in points.iter().zip(&cells) {
-        let active: Vec<&str> = point.active.iter().map(|active| active.name()).collect();
-        table.push_str(&line(
-            row.iter().map(String::as_str).collect(),
-            &active.join(", "),
-        ));
+    let mut table = line(headers.iter().map(String::as_str).collect(), "active");
+    for (cells, active) in rows {
+        table.push_str(&line(cells.iter().map(String::as_str).collect(), active));
     }
     table
 }
