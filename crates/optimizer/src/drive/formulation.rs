@@ -10,9 +10,10 @@ use super::gp::{Monomial, Posynomial, Program};
 use super::model::{DriveModel, Equations, Limit};
 use super::window::{EndFit, LocalWindow};
 
-/// Relative margin inside every limit (`ln` form): it costs about as much
-/// in installed weight, far below the accuracy any input has.
-pub const DESIGN_MARGIN: f64 = 1e-7;
+/// Relative margin inside every limit (`ln` form), ten times clarabel's
+/// tolerance: it costs about as much in installed weight, far below the
+/// accuracy any input has.
+pub const DESIGN_MARGIN: f64 = 1e-9;
 /// The lowest spin the program may choose, as a share of the tip-speed
 /// spin at the largest radius: a rim that needs no spin at all gets this,
 /// which keeps every logarithm finite.

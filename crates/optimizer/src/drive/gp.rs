@@ -277,6 +277,10 @@ fn classify(status: SolverStatus) -> Result<bool, Option<Failure>> {
 
 /// clarabel's iteration limit: these programs take 10–40 iterations.
 const MAX_ITERATIONS: u32 = 200;
+/// clarabel's gap and feasibility tolerances, a hundred times tighter
+/// than its defaults: the objective is a logarithm, so its gap is
+/// relative, and the design margin of the drive must exceed it.
+const TOLERANCE: f64 = 1e-10;
 /// A certificate entry below this share of the largest does not count as
 /// involving its constraint.
 const CERTIFICATE_SHARE: f64 = 1e-6;
@@ -425,6 +429,9 @@ impl<T: Copy> Program<T> {
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
             .max_iter(MAX_ITERATIONS)
+            .tol_gap_abs(TOLERANCE)
+            .tol_gap_rel(TOLERANCE)
+            .tol_feas(TOLERANCE)
             .presolve_enable(false)
             .build();
         let Ok(settings) = settings else {

@@ -7,8 +7,9 @@
 //! optimization", AIAA J. 52, 2014).
 //!
 //! A step is taken only where the window exists and its fitted ends
-//! predicted the true ones to within half the step's length; otherwise the
-//! trust region shrinks to a quarter of the step. A step that used the
+//! predicted the true ones to within a tenth of the step's length (in the
+//! logarithms), where the local monomial is still a good model; otherwise
+//! the trust region shrinks to a quarter of the step. A step that used the
 //! whole trust region doubles it. When a step is shorter than the
 //! tolerance the fit is at a fixed point: the window's ends and slopes are
 //! exact there, so the program's optimality conditions are the true
@@ -47,8 +48,11 @@ impl Default for SequentialSettings {
     }
 }
 
-/// The trust region never grows past a factor of e² per step.
-const MAX_TRUST: f64 = 2.0;
+/// The trust region never grows past a factor of e per step.
+const MAX_TRUST: f64 = 1.0;
+/// A step is taken when the fit missed the window's ends by at most this
+/// share of the step.
+const ACCEPTED_FIT_ERROR: f64 = 0.1;
 /// Below this the trust region has collapsed.
 const MIN_TRUST: f64 = 1e-12;
 /// Phase 1 stops as soon as every limit holds with this much room …
@@ -108,7 +112,7 @@ impl Work {
 }
 
 /// The sequences of one sizing.
-pub(crate) struct Sequences<'a, W: SpinWindow> {
+pub(crate) struct Sequences<'a, W: SpinWindow + ?Sized> {
     pub model: DriveModel<'a>,
     pub window: &'a W,
     pub settings: SequentialSettings,
@@ -137,7 +141,7 @@ fn fit_error(centre: &LocalWindow, at: &LocalWindow) -> f64 {
     lo.max(hi)
 }
 
-impl<W: SpinWindow> Sequences<'_, W> {
+impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
     /// The window fitted about `(fraction, radius)`.
     pub fn fit(&self, fraction: f64, radius: f64) -> Option<LocalWindow> {
         Work::add(&self.work.window_fits);
@@ -196,13 +200,14 @@ impl<W: SpinWindow> Sequences<'_, W> {
                 continue;
             };
             let error = fit_error(&centre, &next);
+            eprintln!("DBG {goal:?} obj {} w {} r {} step {step:e} err {error:e} trust {trust}", optimum.objective, fraction, r);
             if goal == Goal::Feasibility
                 && optimum.objective <= FEASIBLE_SCALE
                 && error <= FEASIBLE_FIT_ERROR
             {
                 return converged(next);
             }
-            if error > 0.5 * step {
+            if error > ACCEPTED_FIT_ERROR * step {
                 trust = step / 4.0;
                 if trust < MIN_TRUST {
                     return Ending::Stalled(Stall::TrustRegion);

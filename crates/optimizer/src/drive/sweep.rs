@@ -107,7 +107,7 @@ pub struct DriveFront {
 
 /// Sizes the installed drive of `problem` against the stability window
 /// `window`; `start` is a rim `(w, r)` known to have a window, if any.
-pub fn size_drive<W: SpinWindow>(
+pub fn size_drive<W: SpinWindow + ?Sized>(
     problem: &Problem,
     spec: &DriveSpec,
     window: &W,
@@ -128,7 +128,7 @@ pub fn size_drive<W: SpinWindow>(
     }
 }
 
-fn front<W: SpinWindow>(seq: &Sequences<W>, points: usize, start: Option<(f64, f64)>) -> Sizing {
+fn front<W: SpinWindow + ?Sized>(seq: &Sequences<W>, points: usize, start: Option<(f64, f64)>) -> Sizing {
     let start = match start {
         Some((w, r)) => seq.fit(w, r),
         None => find_start(seq),
@@ -192,7 +192,7 @@ fn front<W: SpinWindow>(seq: &Sequences<W>, points: usize, start: Option<(f64, f
 
 /// The heaviest, largest rim if it has a window, else the first of a
 /// scan from heavy and large to light and small that has one.
-fn find_start<W: SpinWindow>(seq: &Sequences<W>) -> Option<LocalWindow> {
+fn find_start<W: SpinWindow + ?Sized>(seq: &Sequences<W>) -> Option<LocalWindow> {
     let bounds = &seq.model.problem.wheel;
     let (w, r) = (bounds.weight_fraction, bounds.radius);
     let lightest = w.lo.max(1e-3 * w.hi);
@@ -211,7 +211,7 @@ fn find_start<W: SpinWindow>(seq: &Sequences<W>) -> Option<LocalWindow> {
 
 /// `goal` from `start`, through phase 1 when its first program is
 /// infeasible; `Err` is how the sizing ends instead.
-fn feasibly<W: SpinWindow>(
+fn feasibly<W: SpinWindow + ?Sized>(
     seq: &Sequences<W>,
     goal: Goal,
     start: LocalWindow,
@@ -262,7 +262,7 @@ fn feasibly<W: SpinWindow>(
 /// The limits `design` meets with equality, after checking against the
 /// window at its own rim that it meets every limit as it is; `Err` names
 /// one it misses.
-fn verified<W: SpinWindow>(
+fn verified<W: SpinWindow + ?Sized>(
     seq: &Sequences<W>,
     design: &DriveDesign,
     budget: f64,
