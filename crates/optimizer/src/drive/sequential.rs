@@ -43,7 +43,7 @@ impl Default for SequentialSettings {
             max_rounds: 60,
             initial_trust: 1.0,
             warm_trust: 0.25,
-            tolerance: 1e-7,
+            tolerance: 1e-6,
         }
     }
 }
@@ -200,7 +200,6 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                 continue;
             };
             let error = fit_error(&centre, &next);
-            eprintln!("DBG {goal:?} obj {} w {} r {} step {step:e} err {error:e} trust {trust}", optimum.objective, fraction, r);
             if goal == Goal::Feasibility
                 && optimum.objective <= FEASIBLE_SCALE
                 && error <= FEASIBLE_FIT_ERROR
