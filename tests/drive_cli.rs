@@ -51,13 +51,19 @@ fn number(value: &Value, key: &str) -> f64 {
 
 /// `|a/b − 1| ≤ 1e-12`: a value recomputed from the file's own numbers.
 fn same(a: f64, b: f64, what: &str) {
-    assert!((a / b - 1.0).abs() <= 1e-12, "{what}: {a} recomputed, {b} reported");
+    assert!(
+        (a / b - 1.0).abs() <= 1e-12,
+        "{what}: {a} recomputed, {b} reported"
+    );
 }
 
 /// The worst lateral and longitudinal η on a 41 × 41 envelope grid.
 fn worst_margins(problem: &Problem, wheel: &Wheel) -> (f64, f64) {
     let mass = problem.system.mass(wheel);
-    let (d, l) = (problem.envelope.drag_to_weight, problem.envelope.cable_length);
+    let (d, l) = (
+        problem.envelope.drag_to_weight,
+        problem.envelope.cable_length,
+    );
     let n = 41;
     let mut worst = (f64::INFINITY, f64::INFINITY);
     for i in 0..n {
@@ -104,7 +110,11 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
         let installed = &p["installed"];
         let rim = number(installed, "rim_weight");
         same(w * weight, rim, "rim weight");
-        same(tau / spec.motor_torque_density * g, number(installed, "motor_weight"), "motor");
+        same(
+            tau / spec.motor_torque_density * g,
+            number(installed, "motor_weight"),
+            "motor",
+        );
         let energy = 0.5 * inertia * omega * omega;
         match spec.supply {
             Supply::Storage {
@@ -121,10 +131,15 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
         if housing > 0.0 {
             same(housing, number(installed, "housing_weight"), "housing");
         }
-        let parts: f64 = ["rim_weight", "motor_weight", "storage_weight", "housing_weight"]
-            .iter()
-            .map(|k| number(installed, k))
-            .sum();
+        let parts: f64 = [
+            "rim_weight",
+            "motor_weight",
+            "storage_weight",
+            "housing_weight",
+        ]
+        .iter()
+        .map(|k| number(installed, k))
+        .sum();
         same(parts, number(installed, "total_weight"), "total");
         let spin_up = inertia * omega / tau;
         let power = tau * omega;
@@ -154,7 +169,10 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
         if let Some(limit) = spec.max_bearing_moment {
             assert!(moment <= limit, "bearing moment {moment}");
         }
-        assert!(thickness <= problem.system.load.width, "thickness {thickness}");
+        assert!(
+            thickness <= problem.system.load.width,
+            "thickness {thickness}"
+        );
         let wheel = Wheel {
             shape: bounds.shape,
             fraction: w,
@@ -162,7 +180,10 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
             spin: omega,
         };
         let (lateral, longitudinal) = worst_margins(problem, &wheel);
-        assert!(lateral >= hurwitz(problem.stability.lateral) - 1e-9, "lateral η {lateral}");
+        assert!(
+            lateral >= hurwitz(problem.stability.lateral) - 1e-9,
+            "lateral η {lateral}"
+        );
         assert!(
             longitudinal >= hurwitz(problem.stability.longitudinal) - 1e-9,
             "longitudinal η {longitudinal}"
@@ -170,7 +191,10 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
         // A front: lighter installed weight only for a longer spin-up.
         let here = (number(installed, "total_weight"), spin_up);
         if let Some((lighter, slower)) = previous {
-            assert!(here.0 > lighter && here.1 < slower, "{here:?} after {previous:?}");
+            assert!(
+                here.0 > lighter && here.1 < slower,
+                "{here:?} after {previous:?}"
+            );
         }
         previous = Some(here);
     }
@@ -184,9 +208,19 @@ fn every_reported_design_meets_every_constraint() {
     let doc = doc.unwrap();
     assert_eq!(doc["status"], "optimal");
     let problem = Problem::from_file(&root().join(DRIVE_EXAMPLE)).unwrap();
-    assert_eq!(doc["points"].as_array().unwrap().len(), problem.front.points);
+    assert_eq!(
+        doc["points"].as_array().unwrap().len(),
+        problem.front.points
+    );
     check_every_constraint(&problem, &doc);
-    for key in ["total_weight", "torque", "power", "spin_up_time", "rim_stress", "thickness"] {
+    for key in [
+        "total_weight",
+        "torque",
+        "power",
+        "spin_up_time",
+        "rim_stress",
+        "thickness",
+    ] {
         assert!(doc["units_of"][key].is_string(), "units_of.{key}");
     }
 
@@ -197,7 +231,10 @@ fn every_reported_design_meets_every_constraint() {
     for (row, point) in csv.records().zip(doc["points"].as_array().unwrap()) {
         let row = row.unwrap();
         let at = |name: &str| row[column(name)].parse::<f64>().unwrap();
-        assert_eq!(at("total_weight"), number(&point["installed"], "total_weight"));
+        assert_eq!(
+            at("total_weight"),
+            number(&point["installed"], "total_weight")
+        );
         assert_eq!(at("spin_up_time"), number(point, "spin_up_time"));
         assert_eq!(at("wheel_weight"), number(point, "wheel_weight"));
     }
@@ -214,7 +251,10 @@ fn a_ring_powered_from_the_aircraft_with_a_bearing_limit_meets_every_constraint(
             ("supply = \"storage\"", "supply = \"aircraft\""),
             ("storage_specific_energy = 5.8125e6", ""),
             ("drive_efficiency = 0.85 ", "#"),
-            ("# max_bearing_moment = 2000.0", "max_bearing_moment = 2000.0"),
+            (
+                "# max_bearing_moment = 2000.0",
+                "max_bearing_moment = 2000.0",
+            ),
             ("points = 30", "points = 8"),
         ],
     );
@@ -267,7 +307,10 @@ fn a_stress_limited_ring_reaches_its_closed_form_rim_speed() {
 #[test]
 fn a_spin_up_no_motor_within_the_power_limit_meets_is_infeasible_and_named() {
     let dir = scratch("too-fast");
-    let path = edited(&dir, &[("max_spin_up_time = 600.0", "max_spin_up_time = 1.0")]);
+    let path = edited(
+        &dir,
+        &[("max_spin_up_time = 600.0", "max_spin_up_time = 1.0")],
+    );
     let (code, text, doc) = solve(&path, &dir);
     assert_eq!(code, Some(1), "{text}");
     for key in ["drive.max_spin_up_time", "drive.motor_max_power"] {
@@ -286,8 +329,14 @@ fn a_spin_up_no_motor_within_the_power_limit_meets_is_infeasible_and_named() {
 #[test]
 fn bad_drive_sections_name_the_key_and_write_nothing() {
     let cases: [(&[(&str, &str)], &str); 6] = [
-        (&[("motor_max_power = 14751.2", "")], "drive.motor_max_power: missing"),
-        (&[("supply = \"storage\"", "supply = \"solar\"")], "drive.supply: unknown value"),
+        (
+            &[("motor_max_power = 14751.2", "")],
+            "drive.motor_max_power: missing",
+        ),
+        (
+            &[("supply = \"storage\"", "supply = \"solar\"")],
+            "drive.supply: unknown value",
+        ),
         (
             &[("supply = \"storage\"", "supply = \"aircraft\"")],
             "drive.storage_specific_energy: only for supply = \"storage\"",
@@ -300,7 +349,10 @@ fn bad_drive_sections_name_the_key_and_write_nothing() {
             &[("drive_efficiency = 0.85", "drive_efficiency = 1.5")],
             "drive.drive_efficiency: 1.5 is out of range",
         ),
-        (&[("max_body_rate = 0.5", "max_body_rate = 0.5\ncolour = 1")], "drive.colour: unknown key"),
+        (
+            &[("max_body_rate = 0.5", "max_body_rate = 0.5\ncolour = 1")],
+            "drive.colour: unknown key",
+        ),
     ];
     for (k, (edits, message)) in cases.into_iter().enumerate() {
         let dir = scratch(&format!("bad-{k}"));

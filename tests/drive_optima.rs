@@ -70,7 +70,10 @@ impl Data {
             g,
             kp: if disk { 0.5 } else { 1.0 },
             disk,
-            w: (problem.wheel.weight_fraction.lo, problem.wheel.weight_fraction.hi),
+            w: (
+                problem.wheel.weight_fraction.lo,
+                problem.wheel.weight_fraction.hi,
+            ),
             r: (problem.wheel.radius.lo, problem.wheel.radius.hi),
             tip: problem.wheel.max_tip_speed,
             width: problem.system.load.width,
@@ -229,7 +232,10 @@ impl Data {
                     }
                 }
             }
-            assert!(best.0.is_finite(), "the brute force finds a design for {goal:?}");
+            assert!(
+                best.0.is_finite(),
+                "the brute force finds a design for {goal:?}"
+            );
             let half = |b: (f64, f64)| 2.0 * (b.1 - b.0) / (N - 1) as f64;
             let (hm, hr) = (half(m_box), half(r_box));
             let clip = |c: f64, h: f64, (lo, hi): (f64, f64)| ((c - h).max(lo), (c + h).min(hi));
@@ -294,7 +300,10 @@ fn check_front(problem: &Problem, window: &dyn SpinWindow, points: usize) {
             d.torque,
         );
         let own = own.unwrap_or_else(|| panic!("point {k} breaks a constraint: {d:?}")) * data.g;
-        assert!((own / d.total_weight() - 1.0).abs() < 1e-12, "point {k}: {own} against {d:?}");
+        assert!(
+            (own / d.total_weight() - 1.0).abs() < 1e-12,
+            "point {k}: {own} against {d:?}"
+        );
         let (ours, goal) = if k + 1 < points {
             let budget = d.spin_up_time;
             (d.total_weight(), Least::Weight { budget })
@@ -325,7 +334,10 @@ fn an_aircraft_powered_ring_with_a_bearing_limit_matches_the_brute_force() {
         ("supply = \"storage\"", "supply = \"aircraft\""),
         ("storage_specific_energy = 5.8125e6", ""),
         ("drive_efficiency = 0.85 ", "#"),
-        ("# max_bearing_moment = 2000.0", "max_bearing_moment = 1500.0"),
+        (
+            "# max_bearing_moment = 2000.0",
+            "max_bearing_moment = 1500.0",
+        ),
         ("housing_fraction = 0.5", "housing_fraction = 0.0"),
     ]);
     check_front(&problem, &MadeUpWindow { k: 5.0, a0: 3.0 }, 4);

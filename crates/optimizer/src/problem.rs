@@ -498,9 +498,8 @@ fn read_drive(drive: &Section, shape: WheelShape) -> Result<DriveSpec, ProblemEr
         }
     } else {
         if let Some(field) = storage_keys.iter().find_map(|key| drive.optional(key)) {
-            return Err(field.error(
-                "only for supply = \"storage\": with \"aircraft\" no energy is carried",
-            ));
+            return Err(field
+                .error("only for supply = \"storage\": with \"aircraft\" no energy is carried"));
         }
         Supply::Aircraft
     };

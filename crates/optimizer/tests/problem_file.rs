@@ -274,7 +274,7 @@ fn unknown_top_level_key() {
     let text = edited("units = ", "colour = \"red\"\nunits = ");
     assert_message(
         &text,
-        "colour: unknown key; expected one of name, units, load, aero, envelope, wheel, stability, front",
+        "colour: unknown key; expected one of name, units, load, aero, envelope, wheel, stability, front, drive",
     );
 }
 
@@ -846,5 +846,75 @@ fn drag_to_weight_beyond_any_flight() {
         &text,
         "envelope.drag_to_weight: high end 20 is out of range; expected 0 < low <= high <= 10 \
          (beyond that the cable trails within 6° of the horizontal)",
+    );
+}
+
+const DRIVE: &str = include_str!("../../../problems/container-drive.toml");
+
+#[test]
+fn the_drive_example_reads_its_drive_and_the_others_have_none() {
+    use slungwheel_optimizer::drive::{DriveSpec, Supply};
+    assert_eq!(parsed(IMPERIAL).drive, None);
+    assert_eq!(parsed(SI).drive, None);
+    assert_eq!(
+        parsed(DRIVE).drive,
+        Some(DriveSpec {
+            rim_density: 15.2315,
+            rim_allowable_stress: 2_088_543.0,
+            poisson_ratio: Some(0.3),
+            motor_torque_density: 53.8196,
+            motor_max_power: 14_751.2,
+            max_spin_up_time: 600.0,
+            supply: Supply::Storage {
+                specific_energy: 5.8125e6,
+                efficiency: 0.85,
+            },
+            housing_fraction: 0.5,
+            max_body_rate: 0.5,
+            max_bearing_moment: None,
+        })
+    );
+    // Everything else is the imperial example's.
+    let (with, without) = (parsed(DRIVE), parsed(IMPERIAL));
+    assert_eq!(
+        (with.system, with.envelope, with.wheel, with.stability),
+        (
+            without.system,
+            without.envelope,
+            without.wheel,
+            without.stability
+        )
+    );
+}
+
+#[test]
+fn drive_values_out_of_range_name_their_key() {
+    let drive = |from: &str, to: &str| edit(DRIVE, from, to);
+    assert_message(
+        &drive("poisson_ratio = 0.3", "poisson_ratio = 0.6"),
+        "drive.poisson_ratio: 0.6 is out of range; expected a number in (-1, 0.5]",
+    );
+    assert_message(
+        &drive("poisson_ratio = 0.3\n", ""),
+        "drive.poisson_ratio: missing",
+    );
+    assert_message(
+        &drive("housing_fraction = 0.5", "housing_fraction = -0.1"),
+        "drive.housing_fraction: -0.1 is out of range; expected a number >= 0",
+    );
+    assert_message(
+        &drive("rim_density = 15.2315", "rim_density = 0"),
+        "drive.rim_density: 0 is out of range; expected a number > 0",
+    );
+    assert_message(
+        &drive(
+            "# max_bearing_moment = 2000.0",
+            "max_bearing_moment = \"big\"",
+        ),
+        "drive.max_bearing_moment: expected a number, found a string",
+    );
+    assert_message(
+        &drive("max_spin_up_time = 600.0", "max_spin_up_time = inf"),
+        "drive.max_spin_up_time: expected a finite number, found inf",
     );
 }

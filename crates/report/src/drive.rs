@@ -14,7 +14,7 @@ use std::ops::Range;
 
 use model::Units;
 use optimizer::drive::{
-    DriveDiagnosis, DriveDesign, DrivePoint, DriveSolution, DriveStatus, LimitsDiagnosis, Limit,
+    DriveDesign, DriveDiagnosis, DrivePoint, DriveSolution, DriveStatus, Limit, LimitsDiagnosis,
     Stage, Stall,
 };
 use optimizer::problem::Problem;
@@ -120,7 +120,12 @@ fn rim_solution(solution: &DriveSolution) -> Solution {
             angular_momentum: point.design.angular_momentum,
             spin_energy: point.design.spin_energy,
             certificate: point.certificate,
-            active: point.active.iter().copied().filter_map(rim_active).collect(),
+            active: point
+                .active
+                .iter()
+                .copied()
+                .filter_map(rim_active)
+                .collect(),
         })
         .collect();
     Solution {
@@ -146,26 +151,36 @@ fn limit_in_words(limit: Limit) -> String {
 
 /// Why no drive meets the limits, in words.
 pub fn limits_message(problem: &Problem, diagnosis: &LimitsDiagnosis) -> String {
-    let names: Vec<String> = diagnosis.limiting.iter().copied().map(limit_in_words).collect();
+    let (stability, limits): (Vec<Limit>, Vec<Limit>) = diagnosis
+        .limiting
+        .iter()
+        .partition(|limit| limit.key() == "stability");
+    let names: Vec<String> = limits.iter().copied().map(limit_in_words).collect();
     let mut text = format!(
-        "infeasible: no drive meets {} together",
+        "infeasible: no drive meets {} together{}",
         if names.is_empty() {
             "the limits".to_owned()
         } else {
             names.join(", ")
+        },
+        if stability.is_empty() {
+            ""
+        } else {
+            " with the stability requirements"
         }
     );
     if let Some(factor) = diagnosis.factor {
         text.push_str(&format!(
-            "; every one of these limits would have to be relaxed by a factor of {} at once \
-             (the stability requirements kept)",
+            "; all of these limits would have to be relaxed by a factor of {} at once \
+             (the stability requirements kept as they are)",
             prose(factor)
         ));
     }
     if let Some(closest) = &diagnosis.closest {
         let units = problem.system.units;
         text.push_str(&format!(
-            ". The closest design: rim {} {}, radius {} {}, {} rad/s, spin-up {} s at {} {}",
+            ". The design closest to meeting them: rim {} {}, radius {} {}, {} rad/s, \
+             spin-up {} s at {} {}",
             prose(closest.rim_weight),
             units.force(),
             prose(closest.wheel.radius),
@@ -195,7 +210,9 @@ pub fn stall_message(stage: Stage, stall: Stall) -> String {
         Stall::TrustRegion => {
             "the trust region shrank to nothing (the window's local fits never held)".to_owned()
         }
-        Stall::LostFeasibility => "a program continued from a feasible design was infeasible".to_owned(),
+        Stall::LostFeasibility => {
+            "a program continued from a feasible design was infeasible".to_owned()
+        }
         Stall::Unverified => "the converged design misses that limit".to_owned(),
     };
     format!("the drive sizing did not converge while {at}: {why}")
@@ -290,7 +307,9 @@ pub fn drive_csv(solution: &DriveSolution) -> Vec<u8> {
             .write_record(&fields)
             .expect("writing CSV into memory cannot fail");
     }
-    writer.into_inner().expect("writing into memory cannot fail")
+    writer
+        .into_inner()
+        .expect("writing into memory cannot fail")
 }
 
 /// The drive front as a table, each design's installed weight broken
@@ -421,6 +440,9 @@ pub fn drive_svg(problem: &Problem, solution: &DriveSolution) -> Result<String, 
     Ok(svg)
 }
 
+/// A line of the plot: its legend, colour and the weight it draws.
+type Series = (&'static str, RGBColor, fn(&DriveDesign) -> f64);
+
 /// Generic in the time axis, which is linear or logarithmic.
 fn draw_drive<Time>(
     figure: &crate::plot::Figure,
@@ -453,7 +475,7 @@ where
         .y_label_formatter(&|w| significant(*w, 3))
         .axis_desc_style((FONT, LABEL_SIZE))
         .draw()?;
-    let series: [(&str, RGBColor, fn(&DriveDesign) -> f64); 2] = [
+    let series: [Series; 2] = [
         ("installed (rim, motor, storage, housing)", BLUE, |d| {
             d.total_weight()
         }),
@@ -462,10 +484,17 @@ where
     for (label, colour, weight) in series {
         let at = |p: &DrivePoint| (p.design.spin_up_time, weight(&p.design));
         chart
-            .draw_series(LineSeries::new(points.iter().map(at), colour.stroke_width(2)))?
+            .draw_series(LineSeries::new(
+                points.iter().map(at),
+                colour.stroke_width(2),
+            ))?
             .label(label)
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
-        chart.draw_series(points.iter().map(|p| Circle::new(at(p), 4, colour.filled())))?;
+        chart.draw_series(
+            points
+                .iter()
+                .map(|p| Circle::new(at(p), 4, colour.filled())),
+        )?;
     }
     chart
         .configure_series_labels()
@@ -479,13 +508,14 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+    use optimizer::Certificate;
     use optimizer::drive::DriveModel;
     use optimizer::envelope::EnvelopePoint;
-    use optimizer::Certificate;
     use std::path::Path;
 
     fn problem() -> Problem {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../problems/container-drive.toml");
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../problems/container-drive.toml");
         Problem::from_file(&path).unwrap()
     }
 
@@ -511,8 +541,18 @@ mod tests {
         DriveSolution {
             status: DriveStatus::Optimal,
             points: vec![
-                point(problem, 4.5, 8.0, vec![Limit::MaxRadius, Limit::MaxSpinUpTime]),
-                point(problem, 5.0, 40.0, vec![Limit::StabilityMinSpin, Limit::MotorPower]),
+                point(
+                    problem,
+                    4.5,
+                    8.0,
+                    vec![Limit::MaxRadius, Limit::MaxSpinUpTime],
+                ),
+                point(
+                    problem,
+                    5.0,
+                    40.0,
+                    vec![Limit::StabilityMinSpin, Limit::MotorPower],
+                ),
             ],
             programs: 12,
             window_fits: 7,
@@ -528,8 +568,14 @@ mod tests {
         assert_eq!(doc["status"], "optimal");
         let first = &doc["points"][0];
         let design = &solution.points[0].design;
-        assert_eq!(first["installed"]["total_weight"].as_f64(), Some(design.total_weight()));
-        assert_eq!(first["installed"]["motor_weight"].as_f64(), Some(design.motor_weight));
+        assert_eq!(
+            first["installed"]["total_weight"].as_f64(),
+            Some(design.total_weight())
+        );
+        assert_eq!(
+            first["installed"]["motor_weight"].as_f64(),
+            Some(design.motor_weight)
+        );
         assert_eq!(first["spin_up_time"].as_f64(), Some(design.spin_up_time));
         assert_eq!(first["wheel_weight"].as_f64(), Some(design.rim_weight));
         assert_eq!(first["active"], json!(["max_radius", "max_spin_up_time"]));
@@ -560,11 +606,20 @@ mod tests {
         let problem = problem();
         let table = drive_table(&problem, &optimal(&problem));
         let lines: Vec<&str> = table.lines().collect();
-        for header in ["total [lbf]", "motor [lbf]", "spin-up [s]", "P [ft·lbf/s]", "active"] {
+        for header in [
+            "total [lbf]",
+            "motor [lbf]",
+            "spin-up [s]",
+            "P [ft·lbf/s]",
+            "active",
+        ] {
             assert!(lines[1].contains(header), "{header} in {}", lines[1]);
         }
         assert!(lines[3].ends_with("stability_min_spin, motor_max_power"));
-        assert_eq!(lines[4], "2 drive designs · solver 0.02 s · 12 geometric programs · 7 window fits");
+        assert_eq!(
+            lines[4],
+            "2 drive designs · solver 0.02 s · 12 geometric programs · 7 window fits"
+        );
     }
 
     #[test]
@@ -586,12 +641,23 @@ mod tests {
         assert_eq!(doc["points"], json!([]));
         assert_eq!(
             doc["diagnosis"]["keys"],
-            json!(["drive.max_spin_up_time", "drive.motor_max_power", "wheel.radius"])
+            json!([
+                "drive.max_spin_up_time",
+                "drive.motor_max_power",
+                "wheel.radius"
+            ])
         );
         let message = doc["diagnosis"]["message"].as_str().unwrap();
-        assert!(message.contains("drive.max_spin_up_time, drive.motor_max_power, wheel.radius (high end)"));
+        assert!(
+            message
+                .contains("drive.max_spin_up_time, drive.motor_max_power, wheel.radius (high end)")
+        );
         assert!(message.contains("factor of 2.5"));
-        assert!(drive_svg(&problem, &solution).unwrap().contains("infeasible"));
+        assert!(
+            drive_svg(&problem, &solution)
+                .unwrap()
+                .contains("infeasible")
+        );
     }
 
     #[test]

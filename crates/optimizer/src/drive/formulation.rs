@@ -52,7 +52,12 @@ pub(crate) struct Formulation {
 
 /// The program for `goal` with the window linearised at `fit` and the rim
 /// kept within `e^±trust` of it.
-pub(crate) fn formulate(model: &DriveModel, goal: Goal, fit: &LocalWindow, trust: f64) -> Formulation {
+pub(crate) fn formulate(
+    model: &DriveModel,
+    goal: Goal,
+    fit: &LocalWindow,
+    trust: f64,
+) -> Formulation {
     let mut program = Program::new();
     let eq = model.equations(&mut program);
     let elastic = (goal == Goal::Feasibility).then(|| program.variable(1.0));
@@ -71,7 +76,12 @@ pub(crate) fn formulate(model: &DriveModel, goal: Goal, fit: &LocalWindow, trust
     };
     let inverse = |m: Monomial| Posynomial::from(m.powf(-1.0));
 
-    limit(&mut program, Limit::MaxFraction, eq.m1.into(), bounds.weight_fraction.hi * m);
+    limit(
+        &mut program,
+        Limit::MaxFraction,
+        eq.m1.into(),
+        bounds.weight_fraction.hi * m,
+    );
     if bounds.weight_fraction.lo > 0.0 {
         limit(
             &mut program,
@@ -80,14 +90,49 @@ pub(crate) fn formulate(model: &DriveModel, goal: Goal, fit: &LocalWindow, trust
             1.0 / (bounds.weight_fraction.lo * m),
         );
     }
-    limit(&mut program, Limit::MaxRadius, eq.r.into(), bounds.radius.hi);
-    limit(&mut program, Limit::MinRadius, inverse(eq.r.into()), 1.0 / bounds.radius.lo);
-    limit(&mut program, Limit::MaxTipSpeed, eq.tip_speed.clone().into(), bounds.max_tip_speed);
-    limit(&mut program, Limit::RimStress, eq.rim_stress.clone().into(), spec.rim_allowable_stress);
-    limit(&mut program, Limit::MotorPower, eq.power.clone().into(), spec.motor_max_power);
-    limit(&mut program, Limit::BoxWidth, eq.thickness.clone().into(), model.problem.system.load.width);
+    limit(
+        &mut program,
+        Limit::MaxRadius,
+        eq.r.into(),
+        bounds.radius.hi,
+    );
+    limit(
+        &mut program,
+        Limit::MinRadius,
+        inverse(eq.r.into()),
+        1.0 / bounds.radius.lo,
+    );
+    limit(
+        &mut program,
+        Limit::MaxTipSpeed,
+        eq.tip_speed.clone().into(),
+        bounds.max_tip_speed,
+    );
+    limit(
+        &mut program,
+        Limit::RimStress,
+        eq.rim_stress.clone().into(),
+        spec.rim_allowable_stress,
+    );
+    limit(
+        &mut program,
+        Limit::MotorPower,
+        eq.power.clone().into(),
+        spec.motor_max_power,
+    );
+    limit(
+        &mut program,
+        Limit::BoxWidth,
+        eq.thickness.clone().into(),
+        model.problem.system.load.width,
+    );
     if let Some(bound) = spec.max_bearing_moment {
-        limit(&mut program, Limit::BearingMoment, eq.bearing_moment.clone().into(), bound);
+        limit(
+            &mut program,
+            Limit::BearingMoment,
+            eq.bearing_moment.clone().into(),
+            bound,
+        );
     }
     match goal {
         Goal::InstalledMass { budget } => {
@@ -120,9 +165,17 @@ pub(crate) fn formulate(model: &DriveModel, goal: Goal, fit: &LocalWindow, trust
     } else {
         Monomial::constant(floor)
     };
-    program.constrain(Tag::Limit(Limit::StabilityMinSpin), lowest * margin.recip(), eq.omega);
+    program.constrain(
+        Tag::Limit(Limit::StabilityMinSpin),
+        lowest * margin.recip(),
+        eq.omega,
+    );
     if let Some(hi) = &fit.hi {
-        program.constrain(Tag::Limit(Limit::StabilityMaxSpin), eq.omega, local(hi) * margin);
+        program.constrain(
+            Tag::Limit(Limit::StabilityMaxSpin),
+            eq.omega,
+            local(hi) * margin,
+        );
     }
 
     // The trust region, in ln m1 and ln r.

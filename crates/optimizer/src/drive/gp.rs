@@ -78,11 +78,7 @@ impl Monomial {
 
     /// The monomial's value with each variable `v` at `at(v)`.
     pub fn value(&self, at: &impl Fn(Variable) -> f64) -> f64 {
-        let log: f64 = self
-            .exponents
-            .iter()
-            .map(|(&v, a)| a * at(v).ln())
-            .sum();
+        let log: f64 = self.exponents.iter().map(|(&v, a)| a * at(v).ln()).sum();
         (self.log_coefficient + log).exp()
     }
 
@@ -295,8 +291,11 @@ struct Rows {
 impl Rows {
     fn push(&mut self, coefficients: &[(usize, f64)], rhs: f64) {
         let row = self.b.len();
-        self.triplets
-            .extend(coefficients.iter().map(|&(column, value)| (row, column, value)));
+        self.triplets.extend(
+            coefficients
+                .iter()
+                .map(|&(column, value)| (row, column, value)),
+        );
         self.b.push(rhs);
     }
 }
@@ -499,9 +498,12 @@ mod tests {
         gp.minimize(Monomial::from(x) + y);
         gp.constrain("xy", Monomial::constant(1.0), x * y);
         let optimum = solved(gp.solve());
-        assert!((optimum.objective - 2.0).abs() < 1e-7);
-        assert!((optimum.value(x) - 1.0).abs() < 1e-6);
-        assert!((optimum.value(y) - 1.0).abs() < 1e-6);
+        // The objective to the solver's tolerance; the point, where the
+        // objective is flat to second order, to its square root.
+        assert!((optimum.objective - 2.0).abs() < 1e-9);
+        assert!(optimum.value(x) * optimum.value(y) > 1.0 - 1e-9);
+        assert!((optimum.value(x) - 1.0).abs() < 1e-4);
+        assert!((optimum.value(y) - 1.0).abs() < 1e-4);
     }
 
     /// The box of Boyd et al.'s tutorial without its aspect limits:
@@ -520,14 +522,16 @@ mod tests {
         let optimum = solved(gp.solve());
         let side = floor.sqrt();
         let height = wall / (4.0 * side);
+        // The objective to the solver's tolerance, the point (flat to
+        // second order along w = d) to its square root.
+        assert!((optimum.objective * height * floor - 1.0).abs() < 1e-9);
         for (v, want) in [(h, height), (w, side), (d, side)] {
             assert!(
-                (optimum.value(v) / want - 1.0).abs() < 1e-6,
+                (optimum.value(v) / want - 1.0).abs() < 1e-4,
                 "{} vs {want}",
                 optimum.value(v)
             );
         }
-        assert!((optimum.objective * height * floor - 1.0).abs() < 1e-7);
         for (tag, multiplier) in &optimum.multipliers {
             assert!(*multiplier > 1e-3, "{tag} binds");
         }

@@ -47,7 +47,9 @@ use rayon::prelude::*;
 pub use model::{DriveDesign, DriveModel, Limit};
 pub use sequential::{SequentialSettings, Stall};
 pub use spec::{DriveSpec, Supply};
-pub use sweep::{DriveFront, DriveSettings, LimitsDiagnosis, SizedDrive, Sizing, Stage, size_drive};
+pub use sweep::{
+    DriveFront, DriveSettings, LimitsDiagnosis, SizedDrive, Sizing, Stage, size_drive,
+};
 pub use window::{EndFit, LocalWindow, SampledWindow, SpinWindow};
 
 use crate::problem::Problem;

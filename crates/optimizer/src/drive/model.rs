@@ -156,11 +156,10 @@ impl DriveModel<'_> {
         let inertia = m1 * r.pow(2.0) * shape.polar_factor();
         let angular_momentum = inertia.clone() * omega;
         let thickness = match shape {
-            WheelShape::Disk => {
-                m1 / (r.pow(2.0) * (spec.rim_density * std::f64::consts::PI))
+            WheelShape::Disk => m1 / (r.pow(2.0) * (spec.rim_density * std::f64::consts::PI)),
+            WheelShape::Ring => {
+                (m1 / (r * (2.0 * std::f64::consts::PI * spec.rim_density))).powf(0.5)
             }
-            WheelShape::Ring => (m1 / (r * (2.0 * std::f64::consts::PI * spec.rim_density)))
-                .powf(0.5),
         };
         let spin_energy = inertia.clone() * omega.pow(2.0) * 0.5;
         Equations {
@@ -248,17 +247,38 @@ impl DriveModel<'_> {
         let wheel = &design.wheel;
         let at_most = |value: f64, bound: f64| (bound / value).ln();
         let mut slacks = vec![
-            (Limit::MaxFraction, at_most(wheel.fraction, bounds.weight_fraction.hi)),
+            (
+                Limit::MaxFraction,
+                at_most(wheel.fraction, bounds.weight_fraction.hi),
+            ),
             (Limit::MinRadius, at_most(bounds.radius.lo, wheel.radius)),
             (Limit::MaxRadius, at_most(wheel.radius, bounds.radius.hi)),
-            (Limit::MaxTipSpeed, at_most(wheel.tip_speed(), bounds.max_tip_speed)),
-            (Limit::RimStress, at_most(design.rim_stress, spec.rim_allowable_stress)),
-            (Limit::MaxSpinUpTime, at_most(design.spin_up_time, spec.max_spin_up_time)),
-            (Limit::MotorPower, at_most(design.power, spec.motor_max_power)),
-            (Limit::BoxWidth, at_most(design.thickness, self.problem.system.load.width)),
+            (
+                Limit::MaxTipSpeed,
+                at_most(wheel.tip_speed(), bounds.max_tip_speed),
+            ),
+            (
+                Limit::RimStress,
+                at_most(design.rim_stress, spec.rim_allowable_stress),
+            ),
+            (
+                Limit::MaxSpinUpTime,
+                at_most(design.spin_up_time, spec.max_spin_up_time),
+            ),
+            (
+                Limit::MotorPower,
+                at_most(design.power, spec.motor_max_power),
+            ),
+            (
+                Limit::BoxWidth,
+                at_most(design.thickness, self.problem.system.load.width),
+            ),
         ];
         if bounds.weight_fraction.lo > 0.0 {
-            slacks.push((Limit::MinFraction, at_most(bounds.weight_fraction.lo, wheel.fraction)));
+            slacks.push((
+                Limit::MinFraction,
+                at_most(bounds.weight_fraction.lo, wheel.fraction),
+            ));
         }
         if budget < spec.max_spin_up_time {
             slacks.push((Limit::SpinUpTime, at_most(design.spin_up_time, budget)));

@@ -92,7 +92,7 @@ pub enum Stall {
 /// How a sequence ended.
 #[derive(Debug, Clone)]
 pub(crate) enum Ending {
-    Converged(Converged),
+    Converged(Box<Converged>),
     /// A program was infeasible; the limits its certificate involves.
     Infeasible(Vec<Limit>),
     Stalled(Stall),
@@ -173,8 +173,13 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
             let eq = &formulation.equations;
             let (m1, r) = (optimum.value(eq.m1), optimum.value(eq.r));
             let converged = |centre: LocalWindow| {
-                Ending::Converged(Converged {
-                    design: self.model.design(m1, r, optimum.value(eq.omega), optimum.value(eq.tau)),
+                Ending::Converged(Box::new(Converged {
+                    design: self.model.design(
+                        m1,
+                        r,
+                        optimum.value(eq.omega),
+                        optimum.value(eq.tau),
+                    ),
                     fit: centre,
                     objective: optimum.objective,
                     multipliers: optimum
@@ -185,7 +190,7 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                             Tag::Trust => None,
                         })
                         .collect(),
-                })
+                }))
             };
             let fraction = m1 / m;
             let step = (fraction / centre.fraction)

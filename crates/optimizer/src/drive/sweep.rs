@@ -14,7 +14,7 @@
 
 use super::formulation::{DESIGN_MARGIN, Goal};
 use super::model::{DriveDesign, DriveModel, Limit};
-use super::sequential::{Converged, Ending, SequentialSettings, Sequences, Stall, Work};
+use super::sequential::{Converged, Ending, Sequences, SequentialSettings, Stall, Work};
 use super::spec::DriveSpec;
 use super::window::{LocalWindow, SpinWindow};
 use crate::problem::Problem;
@@ -128,7 +128,11 @@ pub fn size_drive<W: SpinWindow + ?Sized>(
     }
 }
 
-fn front<W: SpinWindow + ?Sized>(seq: &Sequences<W>, points: usize, start: Option<(f64, f64)>) -> Sizing {
+fn front<W: SpinWindow + ?Sized>(
+    seq: &Sequences<W>,
+    points: usize,
+    start: Option<(f64, f64)>,
+) -> Sizing {
     let start = match start {
         Some((w, r)) => seq.fit(w, r),
         None => find_start(seq),
@@ -143,7 +147,7 @@ fn front<W: SpinWindow + ?Sized>(seq: &Sequences<W>, points: usize, start: Optio
     };
     let lightest = match feasibly(seq, lightest_goal, start) {
         Ok(found) => found,
-        Err(sizing) => return sizing,
+        Err(sizing) => return *sizing,
     };
     let fastest = match seq.run(Goal::SpinUpTime, lightest.fit, settings.warm_trust) {
         Ending::Converged(found) => found,
@@ -215,23 +219,25 @@ fn feasibly<W: SpinWindow + ?Sized>(
     seq: &Sequences<W>,
     goal: Goal,
     start: LocalWindow,
-) -> Result<Converged, Sizing> {
+) -> Result<Box<Converged>, Box<Sizing>> {
     let trust = seq.settings.initial_trust;
     match seq.run(goal, start, trust) {
         Ending::Converged(found) => return Ok(found),
         Ending::Infeasible(_) => {}
-        Ending::Stalled(stall) => return Err(Sizing::Stalled(Stage::Lightest, stall)),
+        Ending::Stalled(stall) => return Err(Box::new(Sizing::Stalled(Stage::Lightest, stall))),
     }
     let phase_one = match seq.run(Goal::Feasibility, start, trust) {
         Ending::Converged(found) => found,
         Ending::Infeasible(limiting) => {
-            return Err(Sizing::Infeasible(LimitsDiagnosis {
+            return Err(Box::new(Sizing::Infeasible(LimitsDiagnosis {
                 limiting,
                 factor: None,
                 closest: None,
-            }));
+            })));
         }
-        Ending::Stalled(stall) => return Err(Sizing::Stalled(Stage::Feasibility, stall)),
+        Ending::Stalled(stall) => {
+            return Err(Box::new(Sizing::Stalled(Stage::Feasibility, stall)));
+        }
     };
     if phase_one.objective > 1.0 {
         let largest = phase_one
@@ -246,16 +252,19 @@ fn feasibly<W: SpinWindow + ?Sized>(
             .filter(|m| m.1 > BINDING_SHARE * largest)
             .collect();
         binding.sort_by(|a, b| b.1.total_cmp(&a.1));
-        return Err(Sizing::Infeasible(LimitsDiagnosis {
+        return Err(Box::new(Sizing::Infeasible(LimitsDiagnosis {
             limiting: binding.into_iter().map(|m| m.0).collect(),
             factor: Some(phase_one.objective),
             closest: Some(phase_one.design),
-        }));
+        })));
     }
     match seq.run(goal, phase_one.fit, trust) {
         Ending::Converged(found) => Ok(found),
-        Ending::Infeasible(_) => Err(Sizing::Stalled(Stage::Lightest, Stall::LostFeasibility)),
-        Ending::Stalled(stall) => Err(Sizing::Stalled(Stage::Lightest, stall)),
+        Ending::Infeasible(_) => Err(Box::new(Sizing::Stalled(
+            Stage::Lightest,
+            Stall::LostFeasibility,
+        ))),
+        Ending::Stalled(stall) => Err(Box::new(Sizing::Stalled(Stage::Lightest, stall))),
     }
 }
 
@@ -270,7 +279,10 @@ fn verified<W: SpinWindow + ?Sized>(
     let wheel = &design.wheel;
     let window = seq.window.spin_window(wheel.fraction, wheel.radius);
     let slacks = seq.model.slacks(design, window, budget);
-    if let Some((limit, _)) = slacks.iter().find(|(_, slack)| !(*slack >= 0.0)) {
+    if let Some((limit, _)) = slacks
+        .iter()
+        .find(|(_, slack)| slack.is_nan() || *slack < 0.0)
+    {
         return Err(*limit);
     }
     let mut active: Vec<Limit> = slacks
@@ -280,4 +292,31 @@ fn verified<W: SpinWindow + ?Sized>(
         .collect();
     active.sort();
     Ok(active)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::drive::window::SampledWindow;
+
+    #[test]
+    fn a_sequence_cut_short_is_a_stall_that_says_where() {
+        let text = include_str!("../../../../problems/container-drive.toml");
+        let problem = Problem::from_toml_str(text).unwrap();
+        let spec = problem.drive.unwrap();
+        let window = SampledWindow::new(&problem).unwrap();
+        let settings = DriveSettings {
+            points: 3,
+            sequential: SequentialSettings {
+                max_rounds: 1,
+                ..SequentialSettings::default()
+            },
+        };
+        let front = size_drive(&problem, &spec, &window, &settings, None);
+        assert_eq!(
+            front.sizing,
+            Sizing::Stalled(Stage::Lightest, Stall::Rounds(1))
+        );
+        assert_eq!(front.programs, 1);
+    }
 }
