@@ -45,7 +45,7 @@ fn check(front: &DriveFront, points: usize, max_spin_up_time: f64) {
 fn bench(c: &mut Criterion) {
     let problem = problem();
     let spec = problem.drive.expect("the example has [drive]");
-    let window = SampledWindow::new(&problem).expect("hurwitz requirements");
+    let window = SampledWindow::new(&problem);
     let settings = DriveSettings {
         points: 30,
         ..DriveSettings::for_problem(&problem)

@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 
 use model::{Mode, Wheel, WheelShape};
 use optimizer::drive::Supply;
-use optimizer::problem::{MarginRequirement, Problem};
+use optimizer::problem::Problem;
+use optimizer::requirement::{Kind, ModeRequirements};
 use serde_json::Value;
 use stability::quartic_eta;
 
@@ -80,10 +81,10 @@ fn worst_margins(problem: &Problem, wheel: &Wheel) -> (f64, f64) {
     worst
 }
 
-fn hurwitz(requirement: MarginRequirement) -> f64 {
-    match requirement {
-        MarginRequirement::Hurwitz(c) => c,
-        other => panic!("the drive examples use hurwitz margins, not {other:?}"),
+fn hurwitz(requirements: &ModeRequirements) -> f64 {
+    match requirements.list.as_slice() {
+        [only] if only.kind == Kind::Hurwitz => only.value,
+        other => panic!("the drive examples use one hurwitz margin per mode, not {other:?}"),
     }
 }
 
@@ -181,11 +182,11 @@ fn check_every_constraint(problem: &Problem, doc: &Value) {
         };
         let (lateral, longitudinal) = worst_margins(problem, &wheel);
         assert!(
-            lateral >= hurwitz(problem.stability.lateral) - 1e-9,
+            lateral >= hurwitz(&problem.stability.lateral) - 1e-9,
             "lateral η {lateral}"
         );
         assert!(
-            longitudinal >= hurwitz(problem.stability.longitudinal) - 1e-9,
+            longitudinal >= hurwitz(&problem.stability.longitudinal) - 1e-9,
             "longitudinal η {longitudinal}"
         );
         // A front: lighter installed weight only for a longer spin-up.

@@ -346,6 +346,6 @@ fn an_aircraft_powered_ring_with_a_bearing_limit_matches_the_brute_force() {
 #[test]
 fn the_shipped_example_matches_the_brute_force_on_its_sampled_window() {
     let problem = edited(&[]);
-    let window = SampledWindow::new(&problem).unwrap();
+    let window = SampledWindow::new(&problem);
     check_front(&problem, &window, 3);
 }

@@ -18,7 +18,7 @@ use optimizer::drive::{
     Stage, Stall,
 };
 use optimizer::problem::Problem;
-use optimizer::{Active, FrontPoint, Solution, Status};
+use optimizer::{Active, FrontPoint, Optimality, Solution, Status};
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -119,7 +119,8 @@ fn rim_solution(solution: &DriveSolution) -> Solution {
             wheel_weight: point.design.rim_weight,
             angular_momentum: point.design.angular_momentum,
             spin_energy: point.design.spin_energy,
-            certificate: point.certificate,
+            lateral: point.lateral.clone(),
+            longitudinal: point.longitudinal.clone(),
             active: point
                 .active
                 .iter()
@@ -131,8 +132,9 @@ fn rim_solution(solution: &DriveSolution) -> Solution {
     Solution {
         status,
         points,
-        margin_evaluations: 0,
-        seconds: solution.seconds,
+        // The drive front is no rim front's global optimum.
+        optimality: Optimality::Searched,
+        info: solution.info,
     }
 }
 
@@ -385,7 +387,7 @@ pub fn drive_table(problem: &Problem, solution: &DriveSolution) -> String {
     };
     out.push_str(&format!(
         "{outcome} · solver {} s · {} geometric programs · {} window fits\n",
-        significant(solution.seconds, 3),
+        significant(solution.info.seconds, 3),
         solution.programs,
         solution.window_fits
     ));
@@ -508,9 +510,9 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use optimizer::Certificate;
+    use crate::fixtures::front_point;
+    use optimizer::Info;
     use optimizer::drive::DriveModel;
-    use optimizer::envelope::EnvelopePoint;
     use std::path::Path;
 
     fn problem() -> Problem {
@@ -522,18 +524,13 @@ mod tests {
     fn point(problem: &Problem, rim_mass: f64, torque: f64, active: Vec<Limit>) -> DrivePoint {
         let spec = problem.drive.as_ref().unwrap();
         let model = DriveModel { problem, spec };
-        let worst = EnvelopePoint {
-            value: 0.01,
-            drag_to_weight: 0.03,
-            cable_length: 60.0,
-        };
+        let design = model.design(rim_mass, 3.5, 160.0, torque);
+        let rim = front_point(problem, design.wheel.fraction, 160.0, Vec::new());
         DrivePoint {
-            design: model.design(rim_mass, 3.5, 160.0, torque),
+            design,
             active,
-            certificate: Certificate {
-                lateral: worst,
-                longitudinal: worst,
-            },
+            lateral: rim.lateral,
+            longitudinal: rim.longitudinal,
         }
     }
 
@@ -554,9 +551,13 @@ mod tests {
                     vec![Limit::StabilityMinSpin, Limit::MotorPower],
                 ),
             ],
+            unproven: 0,
             programs: 12,
             window_fits: 7,
-            seconds: 0.02,
+            info: Info {
+                seconds: 0.02,
+                ..Info::default()
+            },
         }
     }
 
@@ -596,9 +597,14 @@ mod tests {
         assert_eq!(lines.len(), 3);
         assert!(lines[0].starts_with("wheel_weight,"));
         assert!(lines[0].ends_with(&DRIVE_CSV_COLUMNS.join(",")));
-        let last: Vec<f64> = lines[2].split(',').map(|f| f.parse().unwrap()).collect();
-        assert_eq!(last[last.len() - 7], solution.points[1].design.torque);
-        assert_eq!(last[last.len() - 1], solution.points[1].design.thickness);
+        // The rim's columns may hold empty cells; the drive's are numbers.
+        let fields: Vec<&str> = lines[2].split(',').collect();
+        let drive: Vec<f64> = fields[fields.len() - DRIVE_CSV_COLUMNS.len()..]
+            .iter()
+            .map(|f| f.parse().unwrap())
+            .collect();
+        assert_eq!(drive[5], solution.points[1].design.torque);
+        assert_eq!(drive[10], solution.points[1].design.thickness);
     }
 
     #[test]
@@ -632,9 +638,13 @@ mod tests {
                 closest: None,
             })),
             points: Vec::new(),
+            unproven: 0,
             programs: 3,
             window_fits: 2,
-            seconds: 0.01,
+            info: Info {
+                seconds: 0.01,
+                ..Info::default()
+            },
         };
         let doc: Value = serde_json::from_slice(&drive_json(&problem, &solution)).unwrap();
         assert_eq!(doc["status"], "infeasible");

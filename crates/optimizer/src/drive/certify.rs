@@ -1,31 +1,18 @@
 //! Certifying a drive design's rim against the stability requirements:
-//! the one call site where the exact solver's proof will go.
-//!
-//! For now each mode's worst-case Hurwitz margin comes from the envelope
-//! search the rim front certifies with ([`envelope::minimize_certified`]:
-//! a grid, local refinement, and a grid ten times denser): **sampled**,
-//! like the window the designs were sized with.
+//! the one call site of the solver's proofs for the drive. Each mode's
+//! worst cases are sampled, and each requirement is proven over the
+//! continuous envelope by interval branch and bound
+//! ([`crate::check::check_design`]).
 
-use model::{Mode, Wheel};
+use model::Wheel;
 
-use crate::Certificate;
-use crate::envelope::{self, GridSize, QuarticEta};
+use crate::check::check_design;
 use crate::problem::Problem;
+use crate::{Info, ModeReport};
 
-/// Each mode's worst-case Hurwitz margin over the envelope for `wheel`.
-pub fn certify(problem: &Problem, wheel: &Wheel) -> Certificate {
-    let mass = problem.system.mass(wheel);
-    let worst = |mode| {
-        envelope::minimize_certified(
-            &problem.system,
-            &problem.envelope,
-            GridSize::default(),
-            &QuarticEta { mode, mass },
-        )
-        .point
-    };
-    Certificate {
-        lateral: worst(Mode::Lateral),
-        longitudinal: worst(Mode::Longitudinal),
-    }
+/// Each mode's worst cases and the verdict on each of its requirements,
+/// for `wheel`, and what the proofs cost.
+pub fn certify(problem: &Problem, wheel: &Wheel) -> (ModeReport, ModeReport, Info) {
+    let report = check_design(problem, wheel);
+    (report.lateral, report.longitudinal, report.info)
 }

@@ -13,8 +13,9 @@
 //! The drive's non-rim masses sit at the box's centre and are part of the
 //! load's weight, so stability depends on the rim `(w, r, ω)` exactly as
 //! without a drive. The window used here is **sampled**
-//! ([`window::SampledWindow`]); every design's rim is then certified
-//! separately ([`certify`]).
+//! ([`window::SampledWindow`]); every design's rim is then proven to meet
+//! the requirements over the continuous envelope ([`certify`]), and a
+//! design whose proof fails is not reported.
 //!
 //! ```
 //! use slungwheel_optimizer::drive::{self, DriveSettings, DriveStatus};
@@ -53,18 +54,19 @@ pub use sweep::{
 pub use window::{EndFit, LocalWindow, SampledWindow, SpinWindow};
 
 use crate::problem::Problem;
-use crate::solver::SolveError;
-use crate::{Certificate, Diagnosis, SolveSettings, Status};
+use crate::{Diagnosis, Info, ModeReport, SolveError, SolveSettings, Status};
 
-/// One design of the drive front with its rim's certificate.
+/// One design of the drive front with its rim's proofs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DrivePoint {
     /// The design.
     pub design: DriveDesign,
     /// The limits it meets with equality.
     pub active: Vec<Limit>,
-    /// Each mode's worst-case margin over the envelope.
-    pub certificate: Certificate,
+    /// The lateral mode's worst cases and proofs.
+    pub lateral: ModeReport,
+    /// The longitudinal mode's.
+    pub longitudinal: ModeReport,
 }
 
 /// Why no drive exists.
@@ -95,29 +97,37 @@ pub struct DriveSolution {
     pub status: DriveStatus,
     /// The front, lightest installed weight first; empty unless optimal.
     pub points: Vec<DrivePoint>,
+    /// Designs sized but left out because their rim's proof failed (the
+    /// sampled window let through a rim the proof refutes or cannot decide).
+    pub unproven: usize,
     /// Geometric programs solved.
     pub programs: u64,
     /// Window fits computed.
     pub window_fits: u64,
-    /// Wall time.
-    pub seconds: f64,
+    /// What proving the rims cost (its `seconds` is the whole sizing's
+    /// wall time).
+    pub info: Info,
 }
 
 /// The drive front of `problem` with its `[drive]` `spec`, against the
-/// sampled stability window, every design's rim certified.
+/// sampled stability window, every design's rim proven.
 pub fn solve(
     problem: &Problem,
     spec: &DriveSpec,
     settings: &DriveSettings,
 ) -> Result<DriveSolution, SolveError> {
     let started = Instant::now();
-    let window = SampledWindow::new(problem)?;
+    let window = SampledWindow::new(problem);
     let mut sized = size_drive(problem, spec, &window, settings, None);
     let mut diagnosis = None;
     if sized.sizing == Sizing::NoStableRim {
         // The scan of rims found no window; the rim solver either finds
         // one to start from or says why there is none.
-        let rims = crate::solve(problem, &SolveSettings::for_problem(problem), &|_, _| {})?;
+        let rims = crate::solve(
+            problem,
+            &SolveSettings::for_problem(problem),
+            &|_: usize, _: usize| {},
+        )?;
         match (rims.status, rims.points.first()) {
             (Status::Infeasible(why), _) => diagnosis = Some(why),
             (Status::Optimal, Some(rim)) => {
@@ -127,20 +137,36 @@ pub fn solve(
             (Status::Optimal, None) => {}
         }
     }
+    let mut unproven = 0;
+    let mut info = Info::default();
     let (status, points) = match (sized.sizing, diagnosis) {
         (_, Some(why)) => (
             DriveStatus::Infeasible(DriveDiagnosis::Stability(why)),
             Vec::new(),
         ),
         (Sizing::Front(front), None) => {
-            let points = front
+            let certified: Vec<(Option<DrivePoint>, Info)> = front
                 .into_par_iter()
-                .map(|sized| DrivePoint {
-                    certificate: certify::certify(problem, &sized.design.wheel),
-                    design: sized.design,
-                    active: sized.active,
+                .map(|sized| {
+                    let (lateral, longitudinal, cost) =
+                        certify::certify(problem, &sized.design.wheel);
+                    let proven = lateral.met() && longitudinal.met();
+                    let point = proven.then_some(DrivePoint {
+                        design: sized.design,
+                        active: sized.active,
+                        lateral,
+                        longitudinal,
+                    });
+                    (point, cost)
                 })
                 .collect();
+            for (_, cost) in &certified {
+                info.margin_evaluations += cost.margin_evaluations;
+                info.proofs += cost.proofs;
+                info.proof_boxes += cost.proof_boxes;
+            }
+            unproven = certified.iter().filter(|(p, _)| p.is_none()).count();
+            let points = certified.into_iter().filter_map(|(p, _)| p).collect();
             (DriveStatus::Optimal, points)
         }
         (Sizing::Infeasible(why), None) => (
@@ -156,8 +182,12 @@ pub fn solve(
     Ok(DriveSolution {
         status,
         points,
+        unproven,
         programs: sized.programs,
         window_fits: sized.window_fits,
-        seconds: started.elapsed().as_secs_f64(),
+        info: Info {
+            seconds: started.elapsed().as_secs_f64(),
+            ..info
+        },
     })
 }

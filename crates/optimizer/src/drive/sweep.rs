@@ -304,7 +304,7 @@ mod tests {
         let text = include_str!("../../../../problems/container-drive.toml");
         let problem = Problem::from_toml_str(text).unwrap();
         let spec = problem.drive.unwrap();
-        let window = SampledWindow::new(&problem).unwrap();
+        let window = SampledWindow::new(&problem);
         let settings = DriveSettings {
             points: 3,
             sequential: SequentialSettings {

@@ -7,12 +7,14 @@
 //! `ω_end ≈ c·(w/w0)^a·(r/r0)^b` about the current rim `(w0, r0)`, with
 //! `a` and `b` the log–log slopes there ([`LocalWindow`]).
 
-use model::{FlightCondition, Mode, Wheel};
+use model::family::{self, AeroConstants, Inertias};
+use model::{FlightCondition, Mode, Scales};
 
-use crate::envelope::{self, GridSize, QuarticEta};
-use crate::problem::{MarginRequirement, Problem};
-use crate::solver::SolveError;
-use crate::spin::lateral_spin_interval;
+use crate::envelope::{self, GridSize};
+use crate::margins::DesignMargins;
+use crate::problem::Problem;
+use crate::requirement::{Kind, Region};
+use crate::spin::{SpinSet, feasible_spins};
 
 /// The spin rates that meet the stability requirements everywhere.
 pub trait SpinWindow {
@@ -98,77 +100,95 @@ pub struct LocalWindow {
     pub hi: Option<EndFit>,
 }
 
-/// A window computed from the lateral spin intervals of
-/// [`crate::spin`] and the longitudinal margin, each worst case found by
-/// the envelope search of [`crate::envelope`] (a grid and local
-/// refinement): **sampled**, not proven. It stands in until the exact
-/// window of the solver is available; the designs it gives are certified
-/// separately ([`super::certify`]).
+/// A window computed from the exact spin sets of [`crate::spin`] at each
+/// envelope point and the longitudinal requirements, each worst case over
+/// the envelope found by the envelope search of [`crate::envelope`] (a
+/// grid and local refinement): **sampled**, not proven. Where a spin set
+/// is a union of intervals (the damping sector), its first interval is
+/// taken. It stands in until a window proven over the envelope is
+/// available; the designs it gives are certified separately
+/// ([`super::certify`]).
 #[derive(Debug, Clone)]
 pub struct SampledWindow<'a> {
     problem: &'a Problem,
-    lateral: f64,
-    longitudinal: f64,
+    scales: Scales,
+    aero: AeroConstants<f64>,
+    lateral: Vec<Region>,
     grid: GridSize,
 }
 
 impl<'a> SampledWindow<'a> {
     /// The window of `problem`, searched on the solver's default grid.
-    pub fn new(problem: &'a Problem) -> Result<Self, SolveError> {
-        // The spin intervals are those of the Hurwitz margin.
-        let hurwitz = |requirement: MarginRequirement, mode| match requirement {
-            MarginRequirement::Hurwitz(c) => Ok(c),
-            _ => Err(SolveError::UnsupportedRequirement { mode }),
-        };
-        Ok(SampledWindow {
+    pub fn new(problem: &'a Problem) -> Self {
+        let scales = Scales::natural(&problem.system);
+        SampledWindow {
             problem,
-            lateral: hurwitz(problem.stability.lateral, "lateral")?,
-            longitudinal: hurwitz(problem.stability.longitudinal, "longitudinal")?,
+            scales,
+            aero: AeroConstants::new(&problem.system, &scales),
+            lateral: problem.stability.lateral.regions(&scales),
             grid: GridSize::default(),
-        })
+        }
+    }
+
+    /// The first interval of `s = H²/A'` (load units) meeting every lateral
+    /// requirement at one envelope point; `None` when none does.
+    fn first_interval(&self, inertias: &Inertias<f64>, delta: f64, l: f64) -> Option<(f64, f64)> {
+        let flight = FlightCondition::new(&self.aero, delta);
+        let u = self.scales.length / l;
+        let spins = self.lateral.iter().fold(SpinSet::all(), |set, region| {
+            set.intersect(&feasible_spins(inertias, &flight, u, region))
+        });
+        spins.intervals.first().copied()
     }
 }
 
 impl SpinWindow for SampledWindow<'_> {
-    /// At fixed inertias the lateral margin holds on one interval of
-    /// `s = H²/A'` at each envelope point; the window is their
-    /// intersection, `ω = sqrt(s·A')/C1`. Spin does not enter Eq. (3), so
-    /// the longitudinal requirement either holds for every spin or for none.
+    /// At fixed inertias each lateral requirement holds on a set of
+    /// `s = H²/A'` at each envelope point; the window is the intersection
+    /// of their first intervals, `ω = sqrt(s·A')/C1`. Spin does not enter
+    /// Eq. (3), so the longitudinal requirements hold for every spin or
+    /// for none.
     fn spin_window(&self, fraction: f64, radius: f64) -> Option<(f64, f64)> {
         let (system, env) = (&self.problem.system, &self.problem.envelope);
-        let wheel = Wheel {
-            shape: self.problem.wheel.shape,
+        let inertias: Inertias<f64> = family::inertias(
+            system,
+            self.problem.wheel.shape,
             fraction,
             radius,
-            spin: 0.0,
-        };
-        let mass = system.mass(&wheel);
-        let longitudinal = QuarticEta {
-            mode: Mode::Longitudinal,
-            mass,
-        };
-        if envelope::minimize(system, env, self.grid, &longitudinal)
-            .point
-            .value
-            < self.longitudinal
-        {
+            &self.scales,
+        );
+        if inertias.polar <= 0.0 {
             return None;
         }
-        let c = self.lateral;
-        let s_lo = -envelope::minimize(system, env, self.grid, &|flight: &FlightCondition, l| {
-            -lateral_spin_interval(&mass, flight, l, c).lo
+        let margins = DesignMargins::from_parts(system, inertias, 0.0);
+        for requirement in &self.problem.stability.longitudinal.list {
+            // t½ is worst where σ is.
+            let kind = match requirement.kind {
+                Kind::HalfTime => Kind::DecayRate,
+                kind => kind,
+            };
+            let worst =
+                envelope::minimize(env, self.grid, &margins.along(Mode::Longitudinal, kind));
+            if !requirement.met_by(requirement.express(worst.point.value)) {
+                return None;
+            }
+        }
+        let s_lo = -envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
+            self.first_interval(&inertias, delta, l)
+                .map_or(f64::NEG_INFINITY, |iv| -iv.0)
         })
         .point
         .value;
-        let s_hi = envelope::minimize(system, env, self.grid, &|flight: &FlightCondition, l| {
-            lateral_spin_interval(&mass, flight, l, c).hi
+        let s_hi = envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
+            self.first_interval(&inertias, delta, l)
+                .map_or(f64::NEG_INFINITY, |iv| iv.1)
         })
         .point
         .value;
-        if !(s_lo.is_finite() && s_lo <= s_hi) || mass.c1 <= 0.0 {
+        if !(s_lo.is_finite() && s_lo <= s_hi) {
             return None;
         }
-        let spin = |s: f64| (s.max(0.0) * mass.a_roll).sqrt() / mass.c1;
+        let spin = |s: f64| (s.max(0.0) * inertias.roll).sqrt() / inertias.polar / self.scales.time;
         Some((spin(s_lo), spin(s_hi)))
     }
 }
@@ -203,26 +223,26 @@ mod tests {
     fn the_sampled_window_ends_meet_the_lateral_margin() {
         let text = include_str!("../../../../problems/container-8x8x20.toml");
         let problem = Problem::from_toml_str(text).unwrap();
-        let window = SampledWindow::new(&problem).unwrap();
+        let window = SampledWindow::new(&problem);
         let (w, r) = (0.05, 3.0);
         let (lo, hi) = window.spin_window(w, r).unwrap();
         assert!(lo > 0.0 && lo < hi);
         let worst = |spin: f64| {
-            let wheel = Wheel {
+            let wheel = model::Wheel {
                 shape: problem.wheel.shape,
                 fraction: w,
                 radius: r,
                 spin,
             };
-            let mass = problem.system.mass(&wheel);
+            let margins = DesignMargins::new(&problem.system, &wheel);
             let grid = GridSize::default().denser(4);
-            let eta = QuarticEta {
-                mode: Mode::Lateral,
-                mass,
-            };
-            envelope::minimize(&problem.system, &problem.envelope, grid, &eta)
-                .point
-                .value
+            envelope::minimize(
+                &problem.envelope,
+                grid,
+                &margins.along(Mode::Lateral, Kind::Hurwitz),
+            )
+            .point
+            .value
         };
         // Inside the window the margin holds; a little outside it fails.
         assert!(worst(lo * 1.001) >= 0.01 && worst(hi * 0.999) >= 0.01);
