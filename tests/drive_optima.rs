@@ -195,7 +195,7 @@ impl Data {
         // rounded exponentials.
         let mass_at = |ln_m: f64| ln_m.exp().clamp(self.w.0 * self.m, self.w.1 * self.m);
         let mut best = (f64::INFINITY, 0.0, 0.0);
-        for _level in 0..20 {
+        for _level in 0..16 {
             for ln_r in spaced(r_box.0, r_box.1, N) {
                 let r = ln_r.exp().clamp(self.r.0, self.r.1);
                 let ln_ms = spaced(m_box.0, m_box.1, N);
@@ -218,7 +218,7 @@ impl Data {
                         } else {
                             (ln_ms[k + 1], ln_ms[k])
                         };
-                        for _ in 0..60 {
+                        for _ in 0..48 {
                             let mid = 0.5 * (ok + bad);
                             if self.best_at(window, goal, mass_at(mid), r).is_some() {
                                 ok = mid;

@@ -10,7 +10,7 @@
 use model::family::{self, AeroConstants, Inertias};
 use model::{FlightCondition, Mode, Scales};
 
-use crate::envelope::{self, GridSize};
+use crate::envelope::{self, EnvelopePoint, GridSize};
 use crate::margins::DesignMargins;
 use crate::problem::Problem;
 use crate::requirement::{Kind, Region};
@@ -30,49 +30,39 @@ pub trait SpinWindow {
     /// knows its derivatives may say so instead.
     fn local_window(&self, fraction: f64, radius: f64) -> Option<LocalWindow> {
         let (lo, hi) = self.spin_window(fraction, radius)?;
-        let h = SLOPE_STEP;
-        let side = |dw: f64, dr: f64| self.spin_window(fraction * dw.exp(), radius * dr.exp());
-        let (w_up, w_down) = (side(h, 0.0), side(-h, 0.0));
-        let (r_up, r_down) = (side(0.0, h), side(0.0, -h));
-        let fit = |end: fn((f64, f64)) -> f64, value: f64| EndFit {
-            value,
-            fraction_exponent: log_slope(value, end, w_up, w_down, h),
-            radius_exponent: log_slope(value, end, r_up, r_down, h),
-        };
+        let lo_at = |w: f64, r: f64| self.spin_window(w, r).map(|(lo, _)| lo);
+        let hi_at = |w: f64, r: f64| self.spin_window(w, r).map(|(_, hi)| hi);
         Some(LocalWindow {
             fraction,
             radius,
-            lo: fit(|(lo, _)| lo, lo),
-            hi: hi.is_finite().then(|| fit(|(_, hi)| hi, hi)),
+            lo: end_fit(fraction, radius, lo, lo_at),
+            hi: hi.is_finite().then(|| end_fit(fraction, radius, hi, hi_at)),
         })
     }
 }
 
-/// Step in `ln w` and `ln r` of the default slopes: central differences
-/// are then exact to ~1e-8 relative for a smooth end, and rounding in a
-/// window computed to ~1e-13 costs about as much.
+/// Step in `ln w` and `ln r` of the slopes: central differences are then
+/// exact to ~1e-8 relative for a smooth end, and rounding in a window
+/// computed to ~1e-13 costs about as much.
 pub const SLOPE_STEP: f64 = 1e-4;
 
-/// `d ln(end)/d ln(x)` from the neighbours `up` (at `+h`) and `down` (at
-/// `−h`); 0 where neither has a positive finite end.
-fn log_slope(
-    value: f64,
-    end: fn((f64, f64)) -> f64,
-    up: Option<(f64, f64)>,
-    down: Option<(f64, f64)>,
-    h: f64,
-) -> f64 {
-    let usable = |w: Option<(f64, f64)>| {
-        w.map(end)
-            .filter(|v| *v > 0.0 && v.is_finite())
-            .map(f64::ln)
-    };
-    let centre = (value > 0.0 && value.is_finite()).then(|| value.ln());
-    match (usable(up), centre, usable(down)) {
+/// The fit of an end whose value at `(w0, r0)` is `value`, its slopes
+/// central differences of `end_at` (one-sided where a neighbour has no
+/// positive finite end, 0 where neither has).
+fn end_fit(w0: f64, r0: f64, value: f64, end_at: impl Fn(f64, f64) -> Option<f64>) -> EndFit {
+    let h = SLOPE_STEP;
+    let ln = |v: Option<f64>| v.filter(|v| *v > 0.0 && v.is_finite()).map(f64::ln);
+    let centre = ln(Some(value));
+    let slope = |up: Option<f64>, down: Option<f64>| match (ln(up), centre, ln(down)) {
         (Some(u), _, Some(d)) => (u - d) / (2.0 * h),
         (Some(u), Some(c), None) => (u - c) / h,
         (None, Some(c), Some(d)) => (c - d) / h,
         _ => 0.0,
+    };
+    EndFit {
+        value,
+        fraction_exponent: slope(end_at(w0 * h.exp(), r0), end_at(w0 / h.exp(), r0)),
+        radius_exponent: slope(end_at(w0, r0 * h.exp()), end_at(w0, r0 / h.exp())),
     }
 }
 
@@ -140,27 +130,33 @@ impl<'a> SampledWindow<'a> {
         });
         spins.intervals.first().copied()
     }
-}
 
-impl SpinWindow for SampledWindow<'_> {
-    /// At fixed inertias each lateral requirement holds on a set of
-    /// `s = H²/A'` at each envelope point; the window is the intersection
-    /// of their first intervals, `ω = sqrt(s·A')/C1`. Spin does not enter
-    /// Eq. (3), so the longitudinal requirements hold for every spin or
-    /// for none.
-    fn spin_window(&self, fraction: f64, radius: f64) -> Option<(f64, f64)> {
-        let (system, env) = (&self.problem.system, &self.problem.envelope);
-        let inertias: Inertias<f64> = family::inertias(
-            system,
+    fn inertias(&self, fraction: f64, radius: f64) -> Inertias<f64> {
+        family::inertias(
+            &self.problem.system,
             self.problem.wheel.shape,
             fraction,
             radius,
             &self.scales,
-        );
+        )
+    }
+
+    /// `ω = sqrt(s·A')/C1` in rad/s.
+    fn spin(&self, inertias: &Inertias<f64>, s: f64) -> f64 {
+        (s.max(0.0) * inertias.roll).sqrt() / inertias.polar / self.scales.time
+    }
+
+    /// The window's ends in `s` and the envelope points that decide them:
+    /// at fixed inertias each lateral requirement holds on a set of `s` at
+    /// each envelope point, and the window is the intersection of their
+    /// first intervals. Spin does not enter Eq. (3), so the longitudinal
+    /// requirements hold for every spin or for none.
+    fn ends(&self, inertias: &Inertias<f64>) -> Option<(EnvelopePoint, EnvelopePoint)> {
+        let (system, env) = (&self.problem.system, &self.problem.envelope);
         if inertias.polar <= 0.0 {
             return None;
         }
-        let margins = DesignMargins::from_parts(system, inertias, 0.0);
+        let margins = DesignMargins::from_parts(system, *inertias, 0.0);
         for requirement in &self.problem.stability.longitudinal.list {
             // t½ is worst where σ is.
             let kind = match requirement.kind {
@@ -173,23 +169,57 @@ impl SpinWindow for SampledWindow<'_> {
                 return None;
             }
         }
-        let s_lo = -envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
-            self.first_interval(&inertias, delta, l)
+        let mut lo = envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
+            self.first_interval(inertias, delta, l)
                 .map_or(f64::NEG_INFINITY, |iv| -iv.0)
         })
-        .point
-        .value;
-        let s_hi = envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
-            self.first_interval(&inertias, delta, l)
+        .point;
+        lo.value = -lo.value;
+        let hi = envelope::minimize(env, self.grid, &|delta: f64, l: f64| {
+            self.first_interval(inertias, delta, l)
                 .map_or(f64::NEG_INFINITY, |iv| iv.1)
         })
-        .point
-        .value;
-        if !(s_lo.is_finite() && s_lo <= s_hi) {
-            return None;
-        }
-        let spin = |s: f64| (s.max(0.0) * inertias.roll).sqrt() / inertias.polar / self.scales.time;
-        Some((spin(s_lo), spin(s_hi)))
+        .point;
+        (lo.value.is_finite() && lo.value <= hi.value).then_some((lo, hi))
+    }
+}
+
+impl SpinWindow for SampledWindow<'_> {
+    fn spin_window(&self, fraction: f64, radius: f64) -> Option<(f64, f64)> {
+        let inertias = self.inertias(fraction, radius);
+        let (lo, hi) = self.ends(&inertias)?;
+        Some((
+            self.spin(&inertias, lo.value),
+            self.spin(&inertias, hi.value),
+        ))
+    }
+
+    /// The slopes at the envelope points that decide each end: the
+    /// derivative of a worst case over the envelope is that of the
+    /// function at its worst point (where that point is unique), so the
+    /// neighbours need one spin set each rather than a search.
+    fn local_window(&self, fraction: f64, radius: f64) -> Option<LocalWindow> {
+        let inertias = self.inertias(fraction, radius);
+        let (lo, hi) = self.ends(&inertias)?;
+        let at = |point: EnvelopePoint, end: fn((f64, f64)) -> f64| {
+            move |w: f64, r: f64| {
+                let inertias = self.inertias(w, r);
+                self.first_interval(&inertias, point.drag_to_weight, point.cable_length)
+                    .map(|iv| self.spin(&inertias, end(iv)))
+            }
+        };
+        let (lo_spin, hi_spin) = (
+            self.spin(&inertias, lo.value),
+            self.spin(&inertias, hi.value),
+        );
+        Some(LocalWindow {
+            fraction,
+            radius,
+            lo: end_fit(fraction, radius, lo_spin, at(lo, |iv| iv.0)),
+            hi: hi_spin
+                .is_finite()
+                .then(|| end_fit(fraction, radius, hi_spin, at(hi, |iv| iv.1))),
+        })
     }
 }
 
@@ -247,5 +277,38 @@ mod tests {
         // Inside the window the margin holds; a little outside it fails.
         assert!(worst(lo * 1.001) >= 0.01 && worst(hi * 0.999) >= 0.01);
         assert!(worst(lo * 0.99) < 0.01 && worst(hi * 1.01) < 0.01);
+    }
+
+    /// The sampled window through the trait's default fit alone.
+    struct Searched<'a>(SampledWindow<'a>);
+
+    impl SpinWindow for Searched<'_> {
+        fn spin_window(&self, w: f64, r: f64) -> Option<(f64, f64)> {
+            self.0.spin_window(w, r)
+        }
+    }
+
+    #[test]
+    fn slopes_at_the_deciding_points_equal_slopes_of_the_searched_window() {
+        let text = include_str!("../../../../problems/container-8x8x20.toml");
+        let problem = Problem::from_toml_str(text).unwrap();
+        for (w, r) in [(0.05, 3.0), (0.15, 1.5), (0.02, 3.5)] {
+            let fast = SampledWindow::new(&problem).local_window(w, r).unwrap();
+            let slow = Searched(SampledWindow::new(&problem))
+                .local_window(w, r)
+                .unwrap();
+            let ends = [(fast.lo, slow.lo), (fast.hi.unwrap(), slow.hi.unwrap())];
+            for (a, b) in ends {
+                assert_eq!(a.value, b.value);
+                assert!(
+                    (a.fraction_exponent - b.fraction_exponent).abs() < 1e-5,
+                    "{a:?} {b:?}"
+                );
+                assert!(
+                    (a.radius_exponent - b.radius_exponent).abs() < 1e-5,
+                    "{a:?} {b:?}"
+                );
+            }
+        }
     }
 }
