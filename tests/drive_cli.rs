@@ -238,6 +238,7 @@ fn every_reported_design_meets_every_constraint() {
         );
         assert_eq!(at("spin_up_time"), number(point, "spin_up_time"));
         assert_eq!(at("wheel_weight"), number(point, "wheel_weight"));
+        assert_eq!(Some(&row[column("run_id")]), doc["run_id"].as_str());
     }
 }
 

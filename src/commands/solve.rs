@@ -124,24 +124,28 @@ fn drive(
     if let DriveStatus::Stalled(stage, stall) = solution.status {
         bail!("{}", report::drive::stall_message(stage, stall));
     }
+    let run = RunId::new();
     let files = vec![
-        ("front.json", report::drive::drive_json(problem, &solution)),
-        ("front.csv", report::drive::drive_csv(&solution)),
+        (
+            "front.json",
+            report::drive::drive_json(problem, &solution, &run),
+        ),
+        ("front.csv", report::drive::drive_csv(&solution, &run)),
         (
             "front.svg",
-            report::drive::drive_svg(problem, &solution)?.into_bytes(),
+            report::drive::drive_svg(problem, &solution, &run)?.into_bytes(),
         ),
     ];
-    let written = write_outputs(dir, files)?;
+    // Standard output first, as for the rim front.
     let optimal = solution.status == DriveStatus::Optimal;
     if !quiet || !optimal {
-        let mut text = report::drive::drive_table(problem, &solution);
-        if !quiet {
-            for path in &written {
-                push_line!(text, "wrote {}", path.display());
-            }
+        emit(&report::drive::drive_table(problem, &solution))?;
+    }
+    let written = write_outputs(dir, files)?;
+    if !quiet {
+        for path in &written {
+            say(&format!("wrote {}", path.display()));
         }
-        emit(&text)?;
     }
     Ok(if optimal {
         Outcome::Success

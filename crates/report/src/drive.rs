@@ -26,10 +26,11 @@ use serde_json::{Value, json};
 
 use crate::ReportError;
 use crate::diagnosis::diagnosis_message;
-use crate::front::{front_csv, front_json};
+use crate::front::{front_csv_of_run, front_json_of_run};
 use crate::plot::{
-    CAPTION_SIZE, FIGURE_SIZE, FONT, LABEL_SIZE, draw_message, front_svg, log_axis, padded,
+    CAPTION_SIZE, FIGURE_SIZE, FONT, LABEL_SIZE, draw_message, front_svg_of_run, log_axis, padded,
 };
+use crate::run::{RunId, stamp_svg};
 use crate::table::{MESSAGE_WIDTH, aligned_table, table_number};
 use crate::text::{prose, significant, wrap};
 
@@ -228,10 +229,10 @@ fn drive_diagnosis_message(problem: &Problem, diagnosis: &DriveDiagnosis) -> Str
     }
 }
 
-/// `front.json` of a drive sizing.
-pub fn drive_json(problem: &Problem, solution: &DriveSolution) -> Vec<u8> {
-    let mut doc: Value = serde_json::from_slice(&front_json(problem, &rim_solution(solution)))
-        .expect("front_json writes valid JSON");
+/// `front.json` of a drive sizing, of the run `run_id`.
+pub fn drive_json(problem: &Problem, solution: &DriveSolution, run_id: &RunId) -> Vec<u8> {
+    let rim = front_json_of_run(problem, &rim_solution(solution), run_id);
+    let mut doc: Value = serde_json::from_slice(&rim).expect("front_json writes valid JSON");
     if let Some(points) = doc["points"].as_array_mut() {
         for (record, point) in points.iter_mut().zip(&solution.points) {
             let d = &point.design;
@@ -268,6 +269,7 @@ pub fn drive_json(problem: &Problem, solution: &DriveSolution) -> Vec<u8> {
     }
     doc["solver"]["geometric_programs"] = json!(solution.programs);
     doc["solver"]["window_fits"] = json!(solution.window_fits);
+    doc["solver"]["unproven_designs"] = json!(solution.unproven);
     match &solution.status {
         DriveStatus::Infeasible(DriveDiagnosis::Limits(diagnosis)) => {
             doc["status"] = json!("infeasible");
@@ -289,9 +291,10 @@ pub fn drive_json(problem: &Problem, solution: &DriveSolution) -> Vec<u8> {
     json
 }
 
-/// `front.csv` of a drive sizing: the rim's columns, then [`DRIVE_CSV_COLUMNS`].
-pub fn drive_csv(solution: &DriveSolution) -> Vec<u8> {
-    let rim = front_csv(&rim_solution(solution));
+/// `front.csv` of a drive sizing, of the run `run_id`: the rim's columns,
+/// then [`DRIVE_CSV_COLUMNS`], then `run_id` last as in every front.
+pub fn drive_csv(solution: &DriveSolution, run_id: &RunId) -> Vec<u8> {
+    let rim = front_csv_of_run(&rim_solution(solution), run_id);
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .from_reader(rim.as_slice());
@@ -304,7 +307,10 @@ pub fn drive_csv(solution: &DriveSolution) -> Vec<u8> {
     );
     for (record, extra) in reader.records().zip(extra) {
         let record = record.expect("front_csv writes valid CSV");
-        let fields: Vec<String> = record.iter().map(str::to_owned).chain(extra).collect();
+        let mut fields: Vec<String> = record.iter().map(str::to_owned).collect();
+        let last = fields.pop().unwrap_or_default();
+        fields.extend(extra);
+        fields.push(last);
         writer
             .write_record(&fields)
             .expect("writing CSV into memory cannot fail");
@@ -385,8 +391,12 @@ pub fn drive_table(problem: &Problem, solution: &DriveSolution) -> String {
         (DriveStatus::Infeasible(_), _) => "infeasible".to_owned(),
         (DriveStatus::Stalled(..), _) => "not converged".to_owned(),
     };
+    let left_out = match solution.unproven {
+        0 => String::new(),
+        n => format!(" · {n} left out: their rims could not be proven"),
+    };
     out.push_str(&format!(
-        "{outcome} · solver {} s · {} geometric programs · {} window fits\n",
+        "{outcome} · solver {} s · {} geometric programs · {} window fits{left_out}\n",
         significant(solution.info.seconds, 3),
         solution.programs,
         solution.window_fits
@@ -394,11 +404,15 @@ pub fn drive_table(problem: &Problem, solution: &DriveSolution) -> String {
     out
 }
 
-/// `front.svg` of a drive sizing: installed and rim weight against
-/// spin-up time, or the diagnosis in words.
-pub fn drive_svg(problem: &Problem, solution: &DriveSolution) -> Result<String, ReportError> {
+/// `front.svg` of a drive sizing, of the run `run_id`: installed and rim
+/// weight against spin-up time, or the diagnosis in words.
+pub fn drive_svg(
+    problem: &Problem,
+    solution: &DriveSolution,
+    run_id: &RunId,
+) -> Result<String, ReportError> {
     if let DriveStatus::Infeasible(DriveDiagnosis::Stability(_)) = solution.status {
-        return front_svg(problem, &rim_solution(solution));
+        return front_svg_of_run(problem, &rim_solution(solution), run_id);
     }
     let mut svg = String::new();
     {
@@ -439,7 +453,7 @@ pub fn drive_svg(problem: &Problem, solution: &DriveSolution) -> Result<String, 
         }
         figure.present()?;
     }
-    Ok(svg)
+    Ok(stamp_svg(&svg, run_id))
 }
 
 /// A line of the plot: its legend, colour and the weight it draws.
@@ -565,7 +579,8 @@ mod tests {
     fn json_points_gain_the_installed_drive_with_units() {
         let problem = problem();
         let solution = optimal(&problem);
-        let doc: Value = serde_json::from_slice(&drive_json(&problem, &solution)).unwrap();
+        let doc: Value =
+            serde_json::from_slice(&drive_json(&problem, &solution, &RunId::new())).unwrap();
         assert_eq!(doc["status"], "optimal");
         let first = &doc["points"][0];
         let design = &solution.points[0].design;
@@ -592,14 +607,14 @@ mod tests {
     fn csv_appends_the_drive_columns_to_every_row() {
         let problem = problem();
         let solution = optimal(&problem);
-        let csv = String::from_utf8(drive_csv(&solution)).unwrap();
+        let csv = String::from_utf8(drive_csv(&solution, &RunId::new())).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3);
         assert!(lines[0].starts_with("wheel_weight,"));
-        assert!(lines[0].ends_with(&DRIVE_CSV_COLUMNS.join(",")));
+        assert!(lines[0].ends_with(&format!("{},run_id", DRIVE_CSV_COLUMNS.join(","))));
         // The rim's columns may hold empty cells; the drive's are numbers.
         let fields: Vec<&str> = lines[2].split(',').collect();
-        let drive: Vec<f64> = fields[fields.len() - DRIVE_CSV_COLUMNS.len()..]
+        let drive: Vec<f64> = fields[fields.len() - 1 - DRIVE_CSV_COLUMNS.len()..fields.len() - 1]
             .iter()
             .map(|f| f.parse().unwrap())
             .collect();
@@ -646,7 +661,8 @@ mod tests {
                 ..Info::default()
             },
         };
-        let doc: Value = serde_json::from_slice(&drive_json(&problem, &solution)).unwrap();
+        let doc: Value =
+            serde_json::from_slice(&drive_json(&problem, &solution, &RunId::new())).unwrap();
         assert_eq!(doc["status"], "infeasible");
         assert_eq!(doc["points"], json!([]));
         assert_eq!(
@@ -664,7 +680,7 @@ mod tests {
         );
         assert!(message.contains("factor of 2.5"));
         assert!(
-            drive_svg(&problem, &solution)
+            drive_svg(&problem, &solution, &RunId::new())
                 .unwrap()
                 .contains("infeasible")
         );
@@ -673,7 +689,7 @@ mod tests {
     #[test]
     fn the_plot_has_both_weights_against_spin_up_time() {
         let problem = problem();
-        let svg = drive_svg(&problem, &optimal(&problem)).unwrap();
+        let svg = drive_svg(&problem, &optimal(&problem), &RunId::new()).unwrap();
         assert!(svg.contains("spin-up time [s]") && svg.contains("weight [lbf]"));
         assert!(svg.contains("installed (rim, motor, storage, housing)"));
     }
