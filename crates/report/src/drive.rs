@@ -154,28 +154,40 @@ fn limit_in_words(limit: Limit) -> String {
 
 /// Why no drive meets the limits, in words.
 pub fn limits_message(problem: &Problem, diagnosis: &LimitsDiagnosis) -> String {
-    let (stability, limits): (Vec<Limit>, Vec<Limit>) = diagnosis
-        .limiting
-        .iter()
-        .partition(|limit| limit.key() == "stability");
-    let names: Vec<String> = limits.iter().copied().map(limit_in_words).collect();
+    let words = |relaxable: bool| -> Vec<String> {
+        diagnosis
+            .limiting
+            .iter()
+            .copied()
+            .filter(|limit| limit.relaxable() == relaxable && limit.key() != "stability")
+            .map(limit_in_words)
+            .collect()
+    };
+    let (relaxable, fixed) = (words(true), words(false));
+    let stability = diagnosis.limiting.iter().any(|l| l.key() == "stability");
+    let mut within: Vec<String> = fixed;
+    if stability {
+        within.push("the stability requirements".to_owned());
+    }
     let mut text = format!(
-        "infeasible: no drive meets {} together{}",
-        if names.is_empty() {
+        "infeasible: no drive meets {}",
+        if relaxable.is_empty() {
             "the limits".to_owned()
         } else {
-            names.join(", ")
-        },
-        if stability.is_empty() {
-            ""
-        } else {
-            " with the stability requirements"
+            relaxable.join(", ")
         }
     );
+    if !within.is_empty() {
+        text.push_str(&format!(" within {}", and_list(&within)));
+    }
     if let Some(factor) = diagnosis.factor {
+        let (subject, together) = if relaxable.len() == 1 {
+            ("it", "")
+        } else {
+            ("they", " together")
+        };
         text.push_str(&format!(
-            "; all of these limits would have to be relaxed by a factor of {} at once \
-             (the stability requirements kept as they are)",
+            "; {subject} would have to be relaxed by a factor of {}{together}",
             prose(factor)
         ));
     }
@@ -196,6 +208,15 @@ pub fn limits_message(problem: &Problem, diagnosis: &LimitsDiagnosis) -> String 
     }
     text.push('.');
     text
+}
+
+/// `a`, `a and b`, `a, b and c`.
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [only] => only.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
 }
 
 /// Why the sizing stopped, in words.
@@ -674,11 +695,10 @@ mod tests {
             ])
         );
         let message = doc["diagnosis"]["message"].as_str().unwrap();
-        assert!(
-            message
-                .contains("drive.max_spin_up_time, drive.motor_max_power, wheel.radius (high end)")
-        );
-        assert!(message.contains("factor of 2.5"));
+        let named = "no drive meets drive.max_spin_up_time, drive.motor_max_power \
+                     within wheel.radius (high end);";
+        assert!(message.contains(named), "{message}");
+        assert!(message.contains("relaxed by a factor of 2.5 together"));
         assert!(
             drive_svg(&problem, &solution, &RunId::new())
                 .unwrap()

@@ -2,18 +2,20 @@
 //! [`super::model`] bounded by the problem's limits, the stability window
 //! as local monomials about the current rim, and a trust region around it.
 //!
-//! Every limit is tightened by the relative [`DESIGN_MARGIN`], so that a
-//! design clarabel returns (feasible to ~1e-8) meets the limits as they
-//! are, recomputed from its reported numbers.
+//! Every limit but the rim's bounds is tightened by the relative
+//! [`DESIGN_MARGIN`], so that a design clarabel returns (feasible to
+//! ~1e-10) meets the limits as they are, recomputed from its reported
+//! numbers; the rim is clamped into its bounds instead.
 
-use super::gp::{Monomial, Posynomial, Program};
+use super::gp::{Monomial, Posynomial, Program, Variable};
 use super::model::{DriveModel, Equations, Limit};
 use super::window::{EndFit, LocalWindow};
 
-/// Relative margin inside every limit (`ln` form), ten times clarabel's
-/// tolerance: it costs about as much in installed weight, far below the
-/// accuracy any input has.
-pub const DESIGN_MARGIN: f64 = 1e-9;
+/// Relative margin inside every limit (`ln` form), a hundred times
+/// clarabel's tolerances (which are relative to the size of the program's
+/// data, logarithms of up to ~30 here): it costs about as much in installed
+/// weight, far below the accuracy any input has.
+pub const DESIGN_MARGIN: f64 = 1e-8;
 /// The lowest spin the program may choose, as a share of the tip-speed
 /// spin at the largest radius: a rim that needs no spin at all gets this,
 /// which keeps every logarithm finite.
@@ -30,8 +32,9 @@ pub enum Goal {
     },
     /// The spin-up time, `max_spin_up_time` left out: the front's short end.
     SpinUpTime,
-    /// The factor `s` by which every limit but stability must be scaled
-    /// for a design to exist (phase 1): `s ≤ 1` is feasible.
+    /// The factor `s` by which every relaxable limit
+    /// ([`Limit::relaxable`]) must be scaled for a design to exist (phase
+    /// 1): `s ≤ 1` is feasible.
     Feasibility,
 }
 
@@ -48,6 +51,8 @@ pub enum Tag {
 pub(crate) struct Formulation {
     pub program: Program<Tag>,
     pub equations: Equations,
+    /// The scale factor of [`Goal::Feasibility`].
+    pub elastic: Option<Variable>,
 }
 
 /// The program for `goal` with the window linearised at `fit` and the rim
@@ -69,38 +74,35 @@ pub(crate) fn formulate(
     let limit = |program: &mut Program<Tag>, tag: Limit, lhs: Posynomial, bound: f64| {
         let rhs = Monomial::constant(bound * margin);
         let rhs = match elastic {
-            Some(s) => rhs * s,
-            None => rhs,
+            Some(s) if tag.relaxable() => rhs * s,
+            _ => rhs,
         };
         program.constrain(Tag::Limit(tag), lhs, rhs);
     };
-    let inverse = |m: Monomial| Posynomial::from(m.powf(-1.0));
 
-    limit(
+    // The rim's bounds as they are: a design margin would make a fixed
+    // range (`lo = hi`) infeasible, and the rim is clamped into them after
+    // each solve instead ([`DriveModel::clamped_rim`]).
+    let range = |program: &mut Program<Tag>, (lo_tag, hi_tag), x: Monomial, lo: f64, hi: f64| {
+        program.constrain(Tag::Limit(hi_tag), x.clone(), Monomial::constant(hi));
+        if lo > 0.0 {
+            program.constrain(Tag::Limit(lo_tag), Monomial::constant(lo), x);
+        }
+    };
+    let fractions = bounds.weight_fraction;
+    range(
         &mut program,
-        Limit::MaxFraction,
+        (Limit::MinFraction, Limit::MaxFraction),
         eq.m1.into(),
-        bounds.weight_fraction.hi * m,
+        fractions.lo * m,
+        fractions.hi * m,
     );
-    if bounds.weight_fraction.lo > 0.0 {
-        limit(
-            &mut program,
-            Limit::MinFraction,
-            inverse(eq.m1.into()),
-            1.0 / (bounds.weight_fraction.lo * m),
-        );
-    }
-    limit(
+    range(
         &mut program,
-        Limit::MaxRadius,
+        (Limit::MinRadius, Limit::MaxRadius),
         eq.r.into(),
+        bounds.radius.lo,
         bounds.radius.hi,
-    );
-    limit(
-        &mut program,
-        Limit::MinRadius,
-        inverse(eq.r.into()),
-        1.0 / bounds.radius.lo,
     );
     limit(
         &mut program,
@@ -186,13 +188,15 @@ pub(crate) fn formulate(
     program.constrain(Tag::Trust, eq.r, Monomial::constant(centre_r * wide));
     program.constrain(Tag::Trust, Monomial::constant(centre_r / wide), eq.r);
 
-    match (goal, elastic) {
-        (_, Some(s)) => program.minimize(s),
-        (Goal::SpinUpTime, None) => program.minimize(eq.spin_up_time.clone()),
-        (_, None) => program.minimize(eq.installed_mass()),
-    }
+    let objective: Posynomial = match (goal, elastic) {
+        (_, Some(s)) => s.into(),
+        (Goal::SpinUpTime, None) => eq.spin_up_time.clone().into(),
+        (_, None) => eq.installed_mass(),
+    };
+    program.minimize(objective);
     Formulation {
         program,
         equations: eq,
+        elastic,
     }
 }

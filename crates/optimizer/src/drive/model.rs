@@ -71,6 +71,28 @@ impl Limit {
         }
     }
 
+    /// Whether phase 1 may scale it: the drive's limits and the rim's
+    /// speed, but not the rim's bounds, outside which the rim is no longer
+    /// the problem's (a weight fraction near 1 has no box left), nor
+    /// stability.
+    pub fn relaxable(self) -> bool {
+        match self {
+            Limit::MaxTipSpeed
+            | Limit::RimStress
+            | Limit::MaxSpinUpTime
+            | Limit::SpinUpTime
+            | Limit::MotorPower
+            | Limit::BearingMoment
+            | Limit::BoxWidth => true,
+            Limit::MinFraction
+            | Limit::MaxFraction
+            | Limit::MinRadius
+            | Limit::MaxRadius
+            | Limit::StabilityMinSpin
+            | Limit::StabilityMaxSpin => false,
+        }
+    }
+
     /// The problem-file key that sets it.
     pub fn key(self) -> &'static str {
         match self {
@@ -188,6 +210,17 @@ impl DriveModel<'_> {
             angular_momentum,
             spin_energy,
         }
+    }
+
+    /// `(m1, r)` clamped into the rim's bounds: a solver's answer may lie
+    /// a rounding error outside them.
+    pub fn clamped_rim(&self, rim_mass: f64, radius: f64) -> (f64, f64) {
+        let (w, r) = (
+            self.problem.wheel.weight_fraction,
+            self.problem.wheel.radius,
+        );
+        let m = self.total_mass();
+        (rim_mass.clamp(w.lo * m, w.hi * m), radius.clamp(r.lo, r.hi))
     }
 
     /// A design's numbers: the rim of mass `rim_mass`, radius `radius`

@@ -7,15 +7,24 @@
 //! optimization", AIAA J. 52, 2014).
 //!
 //! A step is taken only where the window exists and its fitted ends
-//! predicted the true ones to within a tenth of the step's length (in the
-//! logarithms), where the local monomial is still a good model; otherwise
-//! the trust region shrinks to a quarter of the step. A step that used the
-//! whole trust region doubles it. When a step is shorter than the
+//! predicted the true ones to within the step's length (in the
+//! logarithms), and it is
+//! kept only if the program about the new rim is feasible and reaches no
+//! higher an objective; otherwise the trust region shrinks to a quarter of
+//! the step. So the objectives fall monotonically and the fits cannot
+//! cycle. A step that used the whole trust region doubles it; a step that
+//! turns back along the last one (an overshoot across a narrow valley)
+//! halves it instead of being taken. When a step is shorter than the
 //! tolerance the fit is at a fixed point: the window's ends and slopes are
 //! exact there, so the program's optimality conditions are the true
 //! problem's, and the fit, exact to first order, misses the window at the
 //! design's rim by the square of a step that short — far inside the design
 //! margin. The caller checks the design against the window at its rim.
+//!
+//! Where the optimum is flat — a kept step lowers the objective by no more
+//! than rounding (10⁻¹²) while the rim still moves — the rim of the
+//! current fit is kept: one more solve holds it there, and its design is
+//! the answer.
 
 use std::cell::Cell;
 
@@ -48,11 +57,18 @@ impl Default for SequentialSettings {
     }
 }
 
+/// An objective within this of the last, relative, has not risen.
+const ROUNDING: f64 = 1e-12;
+/// The objective has stalled when a kept step lowers it by no more than
+/// this, relative …
+const STALLED_OBJECTIVE: f64 = 1e-12;
+/// … and the rim is then held within this of the fit's (in logarithms).
+const POLISH_TRUST: f64 = 1e-10;
 /// The trust region never grows past a factor of e per step.
 const MAX_TRUST: f64 = 1.0;
 /// A step is taken when the fit missed the window's ends by at most this
 /// share of the step.
-const ACCEPTED_FIT_ERROR: f64 = 0.1;
+const ACCEPTED_FIT_ERROR: f64 = 1.0;
 /// Below this the trust region has collapsed.
 const MIN_TRUST: f64 = 1e-12;
 /// Phase 1 stops as soon as every limit holds with this much room …
@@ -67,8 +83,8 @@ pub(crate) struct Converged {
     pub design: DriveDesign,
     /// The window about its rim.
     pub fit: LocalWindow,
-    /// The program's objective there.
-    pub objective: f64,
+    /// Phase 1's scale factor `s` there ([`Goal::Feasibility`]).
+    pub scale: Option<f64>,
     /// Each limit's multiplier in the last program.
     pub multipliers: Vec<(Limit, f64)>,
 }
@@ -153,10 +169,44 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
         let m = self.model.total_mass();
         let mut centre = start;
         let mut trust = trust;
+        // A step not yet kept: the centre it left, the objective there and
+        // the step's length.
+        let mut tentative: Option<(LocalWindow, f64, f64)> = None;
+        let mut polishing = false;
+        // The last kept step, in (ln w, ln r).
+        let mut last_step = (0.0, 0.0);
         for _ in 0..self.settings.max_rounds {
             let formulation = formulate(&self.model, goal, &centre, trust);
             Work::add(&self.work.programs);
-            let optimum = match formulation.program.solve() {
+            let outcome = formulation.program.solve();
+            // A step is kept only if the program about its rim is feasible
+            // and reaches no higher an objective than the one it left:
+            // the objectives fall monotonically and the fits cannot cycle.
+            if let Some((from, value, step)) = tentative.take() {
+                let kept = match &outcome {
+                    Outcome::Solved(optimum) => optimum.objective <= value * (1.0 + ROUNDING),
+                    _ => false,
+                };
+                if !kept {
+                    centre = from;
+                    trust = step / 4.0;
+                    if trust < MIN_TRUST {
+                        return Ending::Stalled(Stall::TrustRegion);
+                    }
+                    continue;
+                }
+                if let Outcome::Solved(optimum) = &outcome {
+                    // The objective no longer moves while the rim still
+                    // does: a flat optimum. Any rim there is as good, so
+                    // this one is kept, solved once more held there.
+                    if (value - optimum.objective).abs() <= STALLED_OBJECTIVE * value.abs() {
+                        polishing = true;
+                        trust = POLISH_TRUST;
+                        continue;
+                    }
+                }
+            }
+            let optimum = match outcome {
                 Outcome::Solved(optimum) => optimum,
                 Outcome::Infeasible(tags) => {
                     return Ending::Infeasible(
@@ -170,8 +220,11 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                 }
                 Outcome::Failed(failure) => return Ending::Stalled(Stall::Solver(failure)),
             };
+            let scale = formulation.elastic.map(|s| optimum.value(s));
             let eq = &formulation.equations;
-            let (m1, r) = (optimum.value(eq.m1), optimum.value(eq.r));
+            let (m1, r) = self
+                .model
+                .clamped_rim(optimum.value(eq.m1), optimum.value(eq.r));
             let converged = |centre: LocalWindow| {
                 Ending::Converged(Box::new(Converged {
                     design: self.model.design(
@@ -181,7 +234,7 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                         optimum.value(eq.tau),
                     ),
                     fit: centre,
-                    objective: optimum.objective,
+                    scale,
                     multipliers: optimum
                         .multipliers
                         .iter()
@@ -197,7 +250,7 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                 .ln()
                 .abs()
                 .max((r / centre.radius).ln().abs());
-            if step <= self.settings.tolerance {
+            if step <= self.settings.tolerance || polishing {
                 return converged(centre);
             }
             let Some(next) = self.fit(fraction, r) else {
@@ -206,7 +259,7 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
             };
             let error = fit_error(&centre, &next);
             if goal == Goal::Feasibility
-                && optimum.objective <= FEASIBLE_SCALE
+                && scale.is_some_and(|s| s <= FEASIBLE_SCALE)
                 && error <= FEASIBLE_FIT_ERROR
             {
                 return converged(next);
@@ -218,9 +271,27 @@ impl<W: SpinWindow + ?Sized> Sequences<'_, W> {
                 }
                 continue;
             }
+            // A step back along the last one, about as long: the fits
+            // overshoot across a narrow valley, so the step is halved
+            // instead of taken.
+            let direction = ((fraction / centre.fraction).ln(), (r / centre.radius).ln());
+            let along = direction.0 * last_step.0 + direction.1 * last_step.1;
+            let (now, before) = (
+                direction.0.hypot(direction.1),
+                last_step.0.hypot(last_step.1),
+            );
+            // A short correction back is how a fixed point is approached;
+            // a turn back about as long as the last step is an overshoot.
+            if along < -0.5 * now * before && now > 0.25 * before {
+                trust = step / 2.0;
+                last_step = (0.0, 0.0);
+                continue;
+            }
             if step >= 0.9 * trust {
                 trust = (2.0 * trust).min(MAX_TRUST);
             }
+            tentative = Some((centre, optimum.objective, step));
+            last_step = direction;
             centre = next;
         }
         Ending::Stalled(Stall::Rounds(self.settings.max_rounds))

@@ -12,7 +12,7 @@
 //!    `t_min·e^(2·DESIGN_MARGIN)`, evenly spaced in `ln ε`, each the
 //!    lightest drive within it, continued from its neighbour.
 
-use super::formulation::{DESIGN_MARGIN, Goal};
+use super::formulation::{DESIGN_MARGIN, Goal, SPIN_FLOOR};
 use super::model::{DriveDesign, DriveModel, Limit};
 use super::sequential::{Converged, Ending, Sequences, SequentialSettings, Stall, Work};
 use super::spec::DriveSpec;
@@ -42,8 +42,10 @@ impl DriveSettings {
 pub const ACTIVE_SLACK: f64 = 1e-6;
 /// A multiplier below this share of the largest does not bind.
 const BINDING_SHARE: f64 = 1e-6;
-/// Rims tried, per axis, for a start with a non-empty window.
-const START_SCAN: usize = 5;
+/// Weight fractions of the scan for a start …
+const START_FRACTIONS: usize = 5;
+/// … and radii.
+const START_RADII: usize = 3;
 
 /// Which computation a stall happened in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -194,23 +196,57 @@ fn front<W: SpinWindow + ?Sized>(
     Sizing::Front(front)
 }
 
-/// The heaviest, largest rim if it has a window, else the first of a
-/// scan from heavy and large to light and small that has one.
+/// The best rim of a scan (geometric in `w` and `r`, [`START_FRACTIONS`] ×
+/// [`START_RADII`] rims): each with a window is given its lowest spin and
+/// the weakest motor that spins it up in `max_spin_up_time`; the lightest
+/// such design that meets every limit wins, or, when none does, the one
+/// that misses its worst limit by least (phase 1 starts there). `None`
+/// when no rim scanned has a window.
 fn find_start<W: SpinWindow + ?Sized>(seq: &Sequences<W>) -> Option<LocalWindow> {
-    let bounds = &seq.model.problem.wheel;
+    let model = &seq.model;
+    let bounds = &model.problem.wheel;
     let (w, r) = (bounds.weight_fraction, bounds.radius);
     let lightest = w.lo.max(1e-3 * w.hi);
-    let steps = START_SCAN - 1;
-    (0..=steps)
-        .flat_map(|i| (0..=steps).map(move |j| (i, j)))
-        .map(|(i, j)| {
-            let along = |lo: f64, hi: f64, k: usize| hi * (lo / hi).powf(k as f64 / steps as f64);
-            (along(lightest, w.hi, i), along(r.lo, r.hi, j))
-        })
-        .find_map(|(fraction, radius)| {
-            seq.fit(fraction, radius)
-                .filter(|fit| fit.hi.is_none_or(|hi| hi.value > fit.lo.value))
-        })
+    let along = |lo: f64, hi: f64, k: usize, n: usize| {
+        hi * (lo / hi).powf(k as f64 / (n - 1).max(1) as f64)
+    };
+    let floor = SPIN_FLOOR * model.spin_scale();
+    let m = model.total_mass();
+    let kp = bounds.shape.polar_factor();
+    let max_spin_up_time = model.spec.max_spin_up_time;
+    // (meets every limit, −weight or worst slack, rim)
+    let mut best: Option<(bool, f64, (f64, f64))> = None;
+    for i in 0..START_FRACTIONS {
+        for j in 0..START_RADII {
+            let (fraction, radius) = (
+                along(lightest, w.hi, i, START_FRACTIONS),
+                along(r.lo, r.hi, j, START_RADII),
+            );
+            let Some((lo, hi)) = seq.window.spin_window(fraction, radius) else {
+                continue;
+            };
+            let spin = (lo * (2.0 * DESIGN_MARGIN).exp()).max(floor).min(hi);
+            let rim_mass = fraction * m;
+            let torque = kp * rim_mass * radius * radius * spin / max_spin_up_time;
+            let design = model.design(rim_mass, radius, spin, torque);
+            let worst = model
+                .slacks(&design, Some((lo, hi)), max_spin_up_time)
+                .iter()
+                .map(|(_, slack)| *slack)
+                .fold(f64::INFINITY, f64::min);
+            let candidate = if worst >= 0.0 {
+                (true, -design.total_weight(), (fraction, radius))
+            } else {
+                (false, worst, (fraction, radius))
+            };
+            let better = best.is_none_or(|b| (candidate.0, candidate.1) > (b.0, b.1));
+            if better {
+                best = Some(candidate);
+            }
+        }
+    }
+    let (_, _, (fraction, radius)) = best?;
+    seq.fit(fraction, radius)
 }
 
 /// `goal` from `start`, through phase 1 when its first program is
@@ -239,7 +275,8 @@ fn feasibly<W: SpinWindow + ?Sized>(
             return Err(Box::new(Sizing::Stalled(Stage::Feasibility, stall)));
         }
     };
-    if phase_one.objective > 1.0 {
+    let scale = phase_one.scale.unwrap_or(f64::INFINITY);
+    if scale > 1.0 {
         let largest = phase_one
             .multipliers
             .iter()
@@ -254,7 +291,7 @@ fn feasibly<W: SpinWindow + ?Sized>(
         binding.sort_by(|a, b| b.1.total_cmp(&a.1));
         return Err(Box::new(Sizing::Infeasible(LimitsDiagnosis {
             limiting: binding.into_iter().map(|m| m.0).collect(),
-            factor: Some(phase_one.objective),
+            factor: Some(scale),
             closest: Some(phase_one.design),
         })));
     }
