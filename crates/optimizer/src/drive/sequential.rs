@@ -18,8 +18,9 @@
 //! tolerance the fit is at a fixed point: the window's ends and slopes are
 //! exact there, so the program's optimality conditions are the true
 //! problem's, and the fit, exact to first order, misses the window at the
-//! design's rim by the square of a step that short — far inside the design
-//! margin. The caller checks the design against the window at its rim.
+//! design's rim by about the square of a step that short (10⁻¹²), far
+//! inside the design margin. The caller checks the design against the fit
+//! extended to its rim.
 //!
 //! Where the optimum is flat — a kept step lowers the objective by no more
 //! than rounding (10⁻¹²) while the rim still moves — the rim of the
@@ -60,9 +61,9 @@ impl Default for SequentialSettings {
 /// An objective within this of the last, relative, has not risen.
 const ROUNDING: f64 = 1e-12;
 /// The objective has stalled when a kept step lowers it by no more than
-/// this, relative …
+/// this, relative.
 const STALLED_OBJECTIVE: f64 = 1e-12;
-/// … and the rim is then held within this of the fit's (in logarithms).
+/// How closely the last solve holds the rim to the fit's, in logarithms.
 const POLISH_TRUST: f64 = 1e-10;
 /// The trust region never grows past a factor of e per step.
 const MAX_TRUST: f64 = 1.0;

@@ -185,7 +185,7 @@ fn front<W: SpinWindow + ?Sized>(
     }
     let mut front = Vec::with_capacity(designs.len());
     for (found, budget) in designs {
-        match verified(seq, &found.design, budget) {
+        match verified(seq, &found, budget) {
             Ok(active) => front.push(SizedDrive {
                 design: found.design,
                 active,
@@ -305,17 +305,20 @@ fn feasibly<W: SpinWindow + ?Sized>(
     }
 }
 
-/// The limits `design` meets with equality, after checking against the
-/// window at its own rim that it meets every limit as it is; `Err` names
-/// one it misses.
+/// The limits a converged design meets with equality, after checking that
+/// it meets every limit as it is, and the window: computed at the fit's
+/// rim and extended to the design's (at most the sequence's tolerance
+/// away) by its slopes, which misses the window there by about the square
+/// of that distance, far inside the design margin. `Err` names a limit it
+/// misses.
 fn verified<W: SpinWindow + ?Sized>(
     seq: &Sequences<W>,
-    design: &DriveDesign,
+    found: &Converged,
     budget: f64,
 ) -> Result<Vec<Limit>, Limit> {
-    let wheel = &design.wheel;
-    let window = seq.window.spin_window(wheel.fraction, wheel.radius);
-    let slacks = seq.model.slacks(design, window, budget);
+    let (design, wheel) = (&found.design, &found.design.wheel);
+    let window = found.fit.at(wheel.fraction, wheel.radius);
+    let slacks = seq.model.slacks(design, Some(window), budget);
     if let Some((limit, _)) = slacks
         .iter()
         .find(|(_, slack)| slack.is_nan() || *slack < 0.0)

@@ -90,6 +90,22 @@ pub struct LocalWindow {
     pub hi: Option<EndFit>,
 }
 
+impl EndFit {
+    /// The fitted end at `(w, r)`, about `(w0, r0)`.
+    fn at(&self, w0: f64, r0: f64, w: f64, r: f64) -> f64 {
+        self.value * (w / w0).powf(self.fraction_exponent) * (r / r0).powf(self.radius_exponent)
+    }
+}
+
+impl LocalWindow {
+    /// The fitted window `(lo, hi)` at `(w, r)`: the window itself at the
+    /// fit's own rim.
+    pub fn at(&self, fraction: f64, radius: f64) -> (f64, f64) {
+        let end = |fit: &EndFit| fit.at(self.fraction, self.radius, fraction, radius);
+        (end(&self.lo), self.hi.as_ref().map_or(f64::INFINITY, end))
+    }
+}
+
 /// A window computed from the exact spin sets of [`crate::spin`] at each
 /// envelope point and the longitudinal requirements, each worst case over
 /// the envelope found by the envelope search of [`crate::envelope`] (a
