@@ -144,7 +144,7 @@ impl<'a> SampledWindow<'a> {
         let spins = self.lateral.iter().fold(SpinSet::all(), |set, region| {
             set.intersect(&feasible_spins(inertias, &flight, u, region))
         });
-        spins.intervals.first().copied()
+        spins.intervals().first().copied()
     }
 
     fn inertias(&self, fraction: f64, radius: f64) -> Inertias<f64> {
