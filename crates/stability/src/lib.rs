@@ -1,19 +1,20 @@
 //! Polynomials, Routh–Hurwitz stability and stability margins.
 //!
-//! A characteristic polynomial is stored with the seed's convention,
+//! A characteristic polynomial is stored with the convention of Micale and
+//! Poli (1973),
 //! highest power first: `a0 λⁿ + a1 λⁿ⁻¹ + … + an` is `[a0, a1, …, an]`.
 //!
 //! It is *Hurwitz* (asymptotically stable) when every root has `Re λ < 0`.
 //! With `a0 > 0` that holds iff every leading principal minor `Δk` of the
 //! `n × n` Hurwitz matrix `H[i][j] = a_{2j−i+1}` (0-based, zero outside
 //! `0…n`) is positive ([`hurwitz_minors`]), or equally iff the first column
-//! of the Routh array is positive ([`is_hurwitz`]). For the quartic, the
-//! seed's Eq. (5): every `ai > 0` and
+//! of the Routh array is positive ([`is_hurwitz`]). For the quartic, their
+//! Eq. (5): every `ai > 0` and
 //!
 //! `Δ3 = a3(a1a2 − a0a3) − a1²a4 > 0` ([`quartic_delta3`]).
 //!
 //! Margins, each positive exactly when stable and unchanged when the
-//! polynomial is multiplied by a positive constant (DESIGN §2):
+//! polynomial is multiplied by a positive constant:
 //! - `hurwitz` ([`hurwitz_margin`]): `η = min Δk/(a1⋯ak)` over the
 //!   Liénard–Chipart minors `k = n−1, n−3, …`; for the quartic
 //!   `η = Δ3/(a1a2a3) = 1 − a0a3/(a1a2) − a1a4/(a2a3)` ([`quartic_eta`]).

@@ -3,7 +3,7 @@
 //! Three margins, each positive exactly when the polynomial is Hurwitz:
 //! the normalised Hurwitz margin `η` (dimensionless, also independent of
 //! the time unit), the decay rate `σ` (1/s) and the minimum damping ratio
-//! `ζ` (dimensionless). DESIGN §2.
+//! `ζ` (dimensionless). docs/physics.md derives them.
 
 use std::fmt;
 use std::str::FromStr;
@@ -13,7 +13,7 @@ use crate::hurwitz::{hurwitz_matrix, leading_minor};
 use crate::roots::try_roots;
 
 /// The normalised Hurwitz margin of a quartic, `η = Δ3/(a1 a2 a3)`
-/// (DESIGN §2), from the seed's Eq. (5).
+/// from Eq. (5) of Micale and Poli (1973).
 ///
 /// Stable ⇔ `η > 0`. Returns `-∞` when a coefficient is not positive.
 /// Written out so it allocates nothing: it is the solver's inner loop.
@@ -88,7 +88,7 @@ impl fmt::Display for Failure {
 /// `η = min over k ∈ {n−1, n−3, …, ≥ 1} of Δk / (a1 a2 ⋯ ak)`,
 ///
 /// dividing each `Δk` by the product of the Hurwitz matrix's diagonal. For
-/// the quartic this is seed Eq. (5)'s `Δ3/(a1a2a3) = 1 − a0a3/(a1a2) −
+/// the quartic this is Eq. (5)'s `Δ3/(a1a2a3) = 1 − a0a3/(a1a2) −
 /// a1a4/(a2a3)` ([`quartic_eta`]); for degree ≤ 2 it is 1. Stable ⇔ `η > 0`.
 /// `η` is unchanged when the polynomial is multiplied by `k > 0` or time is
 /// rescaled (`λ → sλ`, `s > 0`).

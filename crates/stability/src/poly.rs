@@ -5,7 +5,7 @@ use nalgebra::Complex;
 /// A real polynomial `c[0] λⁿ + c[1] λⁿ⁻¹ + … + c[n]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Poly {
-    /// Coefficients, highest power first (the seed's `a0 … an`).
+    /// Coefficients, highest power first (the paper's `a0 … an`).
     pub coeffs: Vec<f64>,
 }
 
@@ -119,7 +119,7 @@ impl Poly {
     /// `q(λ) = p(λ − σ)`: every root moves by `+σ`.
     ///
     /// So all roots of `p` have `Re λ < −σ` exactly when `q` is Hurwitz,
-    /// which is how the decay-rate margin is tested (DESIGN §2).
+    /// which is how the decay-rate margin is tested.
     pub fn shift(&self, sigma: f64) -> Poly {
         // Taylor shift by repeated synthetic division by (λ + σ): pass i
         // leaves the coefficient of λ^i (counted from the end) final.
