@@ -22,10 +22,11 @@ use stability::{Poly, SpinPoly};
 
 use crate::requirement::Region;
 
-/// Most intervals a [`SpinSet`] holds. Intersections keep the cheapest:
-/// beyond this many, the highest spins are dropped, which can only cost a
-/// design, never admit a wrong one.
-pub const MAX_INTERVALS: usize = 16;
+/// Most intervals a [`SpinSet`] holds. A Hurwitz or decay-rate condition
+/// gives at most two, a damping condition (degree 5) three, and their
+/// intersections rarely more. Beyond this many the highest spins are
+/// dropped, which can only cost a design, never admit a wrong one.
+pub const MAX_INTERVALS: usize = 8;
 
 /// A finite union of closed intervals of `s ≥ 0`, disjoint and increasing,
 /// stored inline (the solver builds millions of them).
@@ -102,6 +103,29 @@ impl SpinSet {
 
     /// The spins in both sets.
     pub fn intersect(&self, other: &SpinSet) -> SpinSet {
+        let mut out = *self;
+        out.intersect_with(other);
+        out
+    }
+
+    /// Keeps only the spins also in `other`.
+    pub fn intersect_with(&mut self, other: &SpinSet) {
+        // The common case in the solver's loops, one interval each, is
+        // done in place: these sets are built millions of times.
+        if self.len == 1 && other.len == 1 {
+            let (x, y) = (self.ends[0], other.ends[0]);
+            let (lo, hi) = (x.0.max(y.0), x.1.min(y.1));
+            if lo <= hi {
+                self.ends[0] = (lo, hi);
+            } else {
+                self.len = 0;
+            }
+            return;
+        }
+        *self = self.merged_with(other);
+    }
+
+    fn merged_with(&self, other: &SpinSet) -> SpinSet {
         let mut out = SpinSet::empty();
         let (a, b) = (self.intervals(), other.intervals());
         let (mut i, mut j) = (0, 0);
@@ -168,7 +192,18 @@ fn spins_meeting<const N: usize>(
     );
     let mut set = SpinSet::all();
     for condition in region.conditions(&q).as_slice() {
-        set = set.intersect(&positive_part(&condition.value, condition.strict));
+        let p = &condition.value;
+        // Conditions that do not depend on spin (`a0`, `a1`) hold for all
+        // spins or none: no roots to take.
+        if p.degree() == 0 {
+            let v = p.coeffs[0];
+            let holds = if condition.strict { v > 0.0 } else { v >= 0.0 };
+            if !holds {
+                return SpinSet::empty();
+            }
+            continue;
+        }
+        set.intersect_with(&positive_part(p, condition.strict));
         if set.is_empty() {
             return set;
         }

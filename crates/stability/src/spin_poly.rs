@@ -92,17 +92,16 @@ impl<const N: usize> Mul for SpinPoly<N> {
     #[track_caller]
     fn mul(self, b: Self) -> Self {
         let mut coeffs = [0.0; N];
+        // No test for zero terms: the loops are short and fixed, and the
+        // compiler unrolls them only without branches.
         for i in 0..N {
-            if self.coeffs[i] == 0.0 {
-                continue;
-            }
             for j in 0..N - i {
                 coeffs[i + j] += self.coeffs[i] * b.coeffs[j];
             }
             // Terms beyond degree N − 1 would be dropped: a programming
             // error, since each condition states the degree it needs.
             debug_assert!(
-                (N - i..N).all(|j| b.coeffs[j] == 0.0),
+                self.coeffs[i] == 0.0 || (N - i..N).all(|j| b.coeffs[j] == 0.0),
                 "SpinPoly product exceeds degree {}",
                 N - 1
             );

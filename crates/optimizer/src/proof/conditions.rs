@@ -82,24 +82,35 @@ impl<S: QuarticSource> BoxTest for ConditionTest<'_, S> {
         let at_centre = self
             .source
             .quartic(Interval::point(cd), Interval::point(cu));
-        let over_box = self.source.quartic(
-            Dual::<2>::variable(0, cell.delta),
-            Dual::variable(1, cell.u),
-        );
-        let (centre, natural) = (
-            self.region.conditions(&at_centre),
-            self.region.conditions(&over_box),
-        );
+        let centre = self.region.conditions(&at_centre);
+        self.centre = Some(((cd, cu), verdict_of(&centre)));
         let offsets = [
             cell.delta - Interval::point(cd),
             cell.u - Interval::point(cu),
         ];
-        self.centre = Some(((cd, cu), verdict_of(&centre)));
         let mut e = Enclosure::new(self.strict);
-        for (c, n) in normalised(&centre).zip(normalised(&natural)) {
-            let g = n.gradient;
+        let mut push = |c: Interval, n: Interval, g: [Interval; 2]| {
             let mean_value = c + g[0] * offsets[0] + g[1] * offsets[1];
-            e.push(n.value.intersect(mean_value).unwrap_or(n.value), g);
+            e.push(n.intersect(mean_value).unwrap_or(n), g);
+        };
+        if cell.u.lo == cell.u.hi {
+            // On a cable limit only δ varies: half the derivatives to carry.
+            let over_edge = self
+                .source
+                .quartic(Dual::<1>::variable(0, cell.delta), Dual::from(cell.u));
+            let natural = self.region.conditions(&over_edge);
+            for (c, n) in normalised(&centre).zip(normalised(&natural)) {
+                push(c, n.value, [n.gradient[0], Interval::point(0.0)]);
+            }
+        } else {
+            let over_box = self.source.quartic(
+                Dual::<2>::variable(0, cell.delta),
+                Dual::variable(1, cell.u),
+            );
+            let natural = self.region.conditions(&over_box);
+            for (c, n) in normalised(&centre).zip(normalised(&natural)) {
+                push(c, n.value, n.gradient);
+            }
         }
         Some(e)
     }

@@ -203,7 +203,7 @@ impl<'a> Sizing<'a> {
         for p in set {
             for region in &self.lateral {
                 self.count(1);
-                spins = spins.intersect(&feasible_spins(inertias, &p.flight, p.u, region));
+                spins.intersect_with(&feasible_spins(inertias, &p.flight, p.u, region));
                 if spins.is_empty() {
                     return spins;
                 }
