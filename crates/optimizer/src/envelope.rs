@@ -27,6 +27,10 @@ const REFINED_MINIMA: usize = 4;
 /// value is then right to ~1e-16, and a minimum at an end of the range is
 /// the grid point itself.
 const POSITION_TOLERANCE: f64 = 1e-8;
+
+/// Where a minimum at the end of a segment is probed from, relative to the
+/// segment: a rise over this distance keeps the end.
+const END_PROBE: f64 = 1e-6;
 /// How much denser the confirming grid is along each axis.
 pub const CONFIRM_FACTOR: usize = 10;
 
@@ -267,7 +271,7 @@ pub fn minimize_on_cable_limits<F: EnvelopeFn>(
             fixed_delta: None,
             cable: point.cable_length,
         };
-        if let Some(delta) = brent_min(line, bracket) {
+        if let Some(delta) = brent_min(line, bracket, point.drag_to_weight) {
             point = lower(point, counted.at(delta, point.cable_length));
         }
     }
@@ -411,7 +415,7 @@ fn refine<F: EnvelopeFn>(
                 fixed_delta: Some(delta),
                 cable: 0.0,
             };
-            if let Some(l) = brent_min(line, rect.cable) {
+            if let Some(l) = brent_min(line, rect.cable, start.cable_length) {
                 best = lower(best, counted.at(delta, l));
             }
         }
@@ -424,7 +428,7 @@ fn refine<F: EnvelopeFn>(
                 fixed_delta: None,
                 cable,
             };
-            if let Some(d) = brent_min(line, rect.delta) {
+            if let Some(d) = brent_min(line, rect.delta, start.drag_to_weight) {
                 best = lower(best, counted.at(d, cable));
             }
         }
@@ -436,9 +440,23 @@ fn refine<F: EnvelopeFn>(
     best
 }
 
-fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64)) -> Option<f64> {
+/// Brent's method along `line` over `[lo, hi]`, started from the grid
+/// point `at`. When `at` is an end of the segment and the function rises
+/// from it, the end is taken as the minimum without a search: a sampled
+/// worst case sits on an envelope corner more often than not, and Brent's
+/// method creeps up on a minimum at an end of its bracket by golden
+/// sections.
+fn brent_min<F: EnvelopeFn>(line: AlongLine<F>, (lo, hi): (f64, f64), at: f64) -> Option<f64> {
     if hi <= lo {
         return None;
+    }
+    if at == lo || at == hi {
+        let step = END_PROBE * (hi - lo);
+        let inward = if at == lo { at + step } else { at - step };
+        let (end, next) = (line.cost(&at).ok()?, line.cost(&inward).ok()?);
+        if next >= end {
+            return Some(at);
+        }
     }
     let scale = lo.abs().max(hi.abs());
     let solver =

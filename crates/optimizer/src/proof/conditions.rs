@@ -95,18 +95,15 @@ impl<S: QuarticSource> BoxTest for ConditionTest<'_, S> {
         };
         if cell.u.lo == cell.u.hi {
             // On a cable limit only δ varies: half the derivatives to carry.
-            let over_edge = self
-                .source
-                .quartic(Dual::<1>::variable(0, cell.delta), Dual::from(cell.u));
+            let over_edge = self.source.quartic(cell.delta, Dual::<1>::from(cell.u));
             let natural = self.region.conditions(&over_edge);
             for (c, n) in normalised(&centre).zip(normalised(&natural)) {
                 push(c, n.value, [n.gradient[0], Interval::point(0.0)]);
             }
         } else {
-            let over_box = self.source.quartic(
-                Dual::<2>::variable(0, cell.delta),
-                Dual::variable(1, cell.u),
-            );
+            let over_box = self
+                .source
+                .quartic(cell.delta, Dual::<2>::variable(1, cell.u));
             let natural = self.region.conditions(&over_box);
             for (c, n) in normalised(&centre).zip(normalised(&natural)) {
                 push(c, n.value, n.gradient);

@@ -41,7 +41,10 @@ mod search;
 
 use model::family::{self, AeroConstants, Inertias, Quartic};
 use model::{FlightCondition, Mode, Scales, SlungLoad, Wheel};
-use stability::{Interval, Real};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+use stability::{Dual, Interval, Real};
 
 use crate::problem::Envelope;
 use crate::requirement::Region;
@@ -101,6 +104,7 @@ pub struct Prover {
     delta: Interval,
     /// `u = L/l` range, rounded outwards.
     inverse_length: Interval,
+    flights: Arc<FlightCache>,
 }
 
 /// A design's inertias and gyroscopic stiffness, enclosed.
@@ -111,10 +115,39 @@ pub struct EnclosedDesign {
     spin: Interval,
 }
 
-/// The mode's quartic of a design at `(δ, u)`, in any number type built
-/// from intervals.
+/// The number types a proof evaluates the quartics in, all built from
+/// intervals, in which δ is the first variable (or, for plain intervals, no
+/// variable at all).
+pub(crate) trait Enclosing: Real + From<Interval> {
+    /// A function of δ alone, given with its derivative in δ.
+    fn of_delta(x: Dual<1>) -> Self;
+}
+
+impl Enclosing for Interval {
+    fn of_delta(x: Dual<1>) -> Self {
+        x.value
+    }
+}
+
+impl Enclosing for Dual<1> {
+    fn of_delta(x: Dual<1>) -> Self {
+        x
+    }
+}
+
+impl Enclosing for Dual<2> {
+    fn of_delta(x: Dual<1>) -> Self {
+        Dual {
+            value: x.value,
+            gradient: [x.gradient[0], Interval::point(0.0)],
+        }
+    }
+}
+
+/// The mode's quartic of a design over `δ` and at `u`, in any
+/// [`Enclosing`] type (δ its first variable).
 pub(crate) trait QuarticSource {
-    fn quartic<T: Real + From<Interval>>(&self, delta: T, u: T) -> Quartic<T>;
+    fn quartic<T: Enclosing>(&self, delta: Interval, u: T) -> Quartic<T>;
 }
 
 /// One mode of one design on one system.
@@ -125,9 +158,9 @@ struct DesignQuartic<'a> {
 }
 
 impl QuarticSource for DesignQuartic<'_> {
-    fn quartic<T: Real + From<Interval>>(&self, delta: T, u: T) -> Quartic<T> {
+    fn quartic<T: Enclosing>(&self, delta: Interval, u: T) -> Quartic<T> {
         let lift = |x: Interval| T::from(x);
-        let flight = FlightCondition::new(&self.prover.aero.map(lift), delta);
+        let flight = self.prover.flight(delta).map(T::of_delta);
         let inertias = self.design.inertias.map(lift);
         match self.mode {
             Mode::Lateral => family::lateral(&inertias, &flight, u, lift(self.design.spin)),
@@ -135,6 +168,18 @@ impl QuarticSource for DesignQuartic<'_> {
         }
     }
 }
+
+/// Flight conditions already enclosed, by δ interval: every design's proof
+/// bisects the same δ range, so the same intervals recur across a front,
+/// and a flight condition (square roots, quotients) costs more than the
+/// quartic built from it.
+#[derive(Debug, Default)]
+struct FlightCache {
+    entries: Mutex<HashMap<(u64, u64), FlightCondition<Dual<1>>>>,
+}
+
+/// Entries kept before the cache starts afresh (each is about 600 bytes).
+const FLIGHT_CACHE_ENTRIES: usize = 8192;
 
 impl Prover {
     /// The prover for a problem's system and envelope.
@@ -149,7 +194,29 @@ impl Prover {
             aero: AeroConstants::new(system, &scales),
             delta: Interval::new(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi),
             inverse_length: Interval::new(u_lo, u_hi),
+            flights: Arc::default(),
         }
+    }
+
+    /// The flight condition over `delta`, with its derivative in δ.
+    fn flight(&self, delta: Interval) -> FlightCondition<Dual<1>> {
+        let key = (delta.lo.to_bits(), delta.hi.to_bits());
+        let lock = || {
+            self.flights
+                .entries
+                .lock()
+                .expect("no panics hold the lock")
+        };
+        if let Some(flight) = lock().get(&key) {
+            return *flight;
+        }
+        let flight = FlightCondition::new(&self.aero.map(Dual::from), Dual::variable(0, delta));
+        let mut entries = lock();
+        if entries.len() >= FLIGHT_CACHE_ENTRIES {
+            entries.clear();
+        }
+        entries.insert(key, flight);
+        flight
     }
 
     /// The units the proof works in.

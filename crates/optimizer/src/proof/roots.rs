@@ -109,10 +109,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
             .to_vec();
         let over: Vec<Dual<2>> = self
             .source
-            .quartic(
-                Dual::<2>::variable(0, cell.delta),
-                Dual::variable(1, cell.u),
-            )
+            .quartic(cell.delta, Dual::<2>::variable(1, cell.u))
             .a
             .to_vec();
         let gradient_coeffs: [Vec<Interval>; 2] =

@@ -3,6 +3,8 @@
 
 use std::fmt::Write as _;
 
+use rayon::prelude::*;
+
 use model::Mode;
 
 use super::figures::{self, detailed};
@@ -80,8 +82,16 @@ pub fn report_html(input: &ReportInput) -> Result<String, ReportError> {
                     numbers.join(", ")
                 );
             }
-            for (i, design) in input.designs.iter().enumerate() {
-                html.push_str(&design_panel(input, design, i, chosen.contains(&i))?);
+            // The panels with figures cost most of the page (simulations,
+            // heat maps): they are drawn in parallel.
+            let panels: Vec<String> = input
+                .designs
+                .par_iter()
+                .enumerate()
+                .map(|(i, design)| design_panel(input, design, i, chosen.contains(&i)))
+                .collect::<Result<_, _>>()?;
+            for panel in panels {
+                html.push_str(&panel);
             }
         }
         Outcome::Infeasible {
