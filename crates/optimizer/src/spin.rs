@@ -18,7 +18,7 @@
 
 use model::FlightCondition;
 use model::family::{self, Inertias};
-use stability::{Poly, SpinPoly};
+use stability::SpinPoly;
 
 use crate::requirement::Region;
 
@@ -260,9 +260,9 @@ fn positive_part<const N: usize>(p: &SpinPoly<N>, strict: bool) -> SpinSet {
     set
 }
 
-/// The real roots of `p`, at most `N − 1` (with repetition possible), by
-/// the stable quadratic formula up to degree 2 and from the companion
-/// matrix above.
+/// The real roots of `p` that are `≥ 0` (and some negative ones for degree
+/// ≤ 2), at most `N − 1`: by the stable quadratic formula up to degree 2,
+/// and above it by isolation between the roots of the derivative.
 fn real_roots<const N: usize>(p: &SpinPoly<N>) -> ([f64; N], usize) {
     let mut out = [0.0; N];
     let c = &p.coeffs;
@@ -288,34 +288,112 @@ fn real_roots<const N: usize>(p: &SpinPoly<N>) -> ([f64; N], usize) {
                 }
             }
         }
-        _ => {
-            let coeffs = p.highest_first();
-            let Ok(roots) = stability::try_roots(&coeffs) else {
-                return (out, 0);
-            };
-            let poly = Poly::new(coeffs);
-            let slope = poly.derivative();
-            let mut n = 0;
-            for r in roots
-                .iter()
-                .filter(|r| r.value.im.abs() <= 1e-7 * r.value.norm().max(1e-300))
-            {
-                // Newton on the real polynomial sharpens the real part.
-                let mut x = r.value.re;
-                for _ in 0..3 {
-                    let d = slope.eval(x);
-                    if d == 0.0 {
-                        break;
-                    }
-                    x -= poly.eval(x) / d;
-                }
-                out[n] = x;
-                n += 1;
-            }
+        degree => {
+            // Every root lies within Cauchy's bound 1 + max |ck/cd|.
+            let lead = c[degree].abs();
+            let bound = 1.0 + c[..degree].iter().fold(0.0_f64, |m, x| m.max(x.abs() / lead));
+            let mut coeffs = [0.0; MAX_DEGREE + 1];
+            coeffs[..=degree].copy_from_slice(&c[..=degree]);
+            let mut roots = [0.0; MAX_DEGREE];
+            let n = roots_between(&coeffs[..=degree], 0.0, bound, &mut roots);
+            out[..n].copy_from_slice(&roots[..n]);
             n
         }
     };
     (out, count)
+}
+
+/// Highest degree [`roots_between`] handles (the damping conditions are of
+/// degree 5).
+const MAX_DEGREE: usize = 7;
+
+/// Horner's rule, coefficients lowest power first.
+fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
+}
+
+/// The roots of `c` (lowest power first, nonzero leading coefficient) in
+/// `[lo, hi]`, increasing, into `out`; their count. Between consecutive
+/// roots of the derivative (found the same way) `c` is monotone, so each
+/// such piece holds at most one root, found by a safeguarded Newton
+/// iteration on its bracket. A root of even multiplicity, where `c` touches
+/// zero without changing sign, is not reported: it splits no interval of
+/// positive values.
+fn roots_between(c: &[f64], lo: f64, hi: f64, out: &mut [f64; MAX_DEGREE]) -> usize {
+    let degree = c.len() - 1;
+    if degree == 0 {
+        return 0;
+    }
+    if degree == 1 {
+        let x = -c[0] / c[1];
+        return if (lo..=hi).contains(&x) {
+            out[0] = x;
+            1
+        } else {
+            0
+        };
+    }
+    let mut slope = [0.0; MAX_DEGREE];
+    for (k, d) in slope[..degree].iter_mut().enumerate() {
+        *d = (k + 1) as f64 * c[k + 1];
+    }
+    let slope = &slope[..degree];
+    let mut ends = [0.0; MAX_DEGREE + 1];
+    let mut cuts = [0.0; MAX_DEGREE];
+    let inner = roots_between(slope, lo, hi, &mut cuts);
+    ends[0] = lo;
+    ends[1..=inner].copy_from_slice(&cuts[..inner]);
+    ends[inner + 1] = hi;
+    let mut count = 0;
+    for piece in ends[..inner + 2].windows(2) {
+        let (a, b) = (piece[0], piece[1]);
+        let (fa, fb) = (horner(c, a), horner(c, b));
+        let root = if fa == 0.0 {
+            Some(a)
+        } else if fb == 0.0 && b == hi {
+            Some(b)
+        } else if (fa < 0.0) != (fb < 0.0) && fb != 0.0 {
+            Some(bracketed_root(c, slope, a, b, fa))
+        } else {
+            None
+        };
+        if let Some(x) = root
+            && (count == 0 || x > out[count - 1])
+        {
+            out[count] = x;
+            count += 1;
+        }
+    }
+    count
+}
+
+/// The root of `c` in `[a, b]`, where `c` changes sign once (`c(a) = fa`):
+/// Newton steps, replaced by bisection whenever they leave the bracket.
+fn bracketed_root(c: &[f64], slope: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
+    let rising = fa < 0.0;
+    let mut x = 0.5 * (a + b);
+    for _ in 0..200 {
+        let fx = horner(c, x);
+        if fx == 0.0 {
+            return x;
+        }
+        if (fx < 0.0) == rising {
+            a = x;
+        } else {
+            b = x;
+        }
+        if b - a <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
+            break;
+        }
+        let d = horner(slope, x);
+        let newton = x - fx / d;
+        x = if newton > a && newton < b {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+    }
+    x
 }
 
 #[cfg(test)]
