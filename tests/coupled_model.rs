@@ -215,7 +215,7 @@ fn assert_circle_interpolation_agrees(
 
 #[test]
 fn along_pitch_the_matrix_is_that_of_eqs_1_and_2_side_by_side() {
-    for system in [SlungLoad::seed_container(), si_box()] {
+    for system in [SlungLoad::container_8x8x20(), si_box()] {
         for wheel in wheels() {
             let mass = system.mass(&wheel);
             let coupled = CoupledMass::new(&system, &wheel, &SpinAxis::Pitch);
@@ -247,7 +247,7 @@ fn along_pitch_the_matrix_is_that_of_eqs_1_and_2_side_by_side() {
 #[test]
 fn along_pitch_the_polynomial_is_eq3_times_eq4() {
     let mut compared = 0;
-    for system in [SlungLoad::seed_container(), si_box()] {
+    for system in [SlungLoad::container_8x8x20(), si_box()] {
         for wheel in wheels() {
             let mass = system.mass(&wheel);
             let coupled = CoupledMass::new(&system, &wheel, &SpinAxis::Pitch);
@@ -275,7 +275,7 @@ fn along_pitch_the_polynomial_is_eq3_times_eq4() {
 
 #[test]
 fn a_massless_wheel_couples_nothing_whatever_its_axis() {
-    let system = SlungLoad::seed_container();
+    let system = SlungLoad::container_8x8x20();
     let mass = system.mass(&Wheel::none());
     let flight = system.flight(0.06);
     let l = 90.0;
@@ -295,7 +295,7 @@ fn a_massless_wheel_couples_nothing_whatever_its_axis() {
 
 #[test]
 fn along_pitch_the_cofactor_expansion_is_a_prime_over_l_lambda2_eq3_eq4() {
-    for system in [SlungLoad::seed_container(), si_box()] {
+    for system in [SlungLoad::container_8x8x20(), si_box()] {
         for wheel in wheels() {
             let coupled = CoupledMass::new(&system, &wheel, &SpinAxis::Pitch);
             let flight = system.flight(0.05);
@@ -322,7 +322,7 @@ fn any_coupled_case() -> impl Strategy<Value = (CoupledMass, FlightCondition, f6
         .prop_map(
             |(seed_box, shape, fraction, radius, spin, direction, delta, l)| {
                 let system = if seed_box {
-                    SlungLoad::seed_container()
+                    SlungLoad::container_8x8x20()
                 } else {
                     si_box()
                 };
@@ -423,7 +423,7 @@ fn diagonal_only(mass: &CoupledMass) -> MassProperties {
 
 #[test]
 fn without_spin_the_roots_become_the_uncoupled_ones_as_the_products_vanish() {
-    let system = SlungLoad::seed_container();
+    let system = SlungLoad::container_8x8x20();
     let still = wheel(WheelShape::Disk, 0.1, 3.5, 0.0);
     let flight = system.flight(0.05);
     let l = 100.0;
@@ -458,7 +458,7 @@ fn without_spin_the_roots_become_the_uncoupled_ones_as_the_products_vanish() {
 
 #[test]
 fn without_spin_the_roots_move_continuously_with_the_axis() {
-    let system = SlungLoad::seed_container();
+    let system = SlungLoad::container_8x8x20();
     let still = wheel(WheelShape::Ring, 0.15, 3.0, 0.0);
     let flight = system.flight(0.08);
     let l = 70.0;

@@ -22,7 +22,7 @@ const RELATIVE: f64 = 1e-9;
 
 /// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container.
 fn formats_example() -> SlungLoad {
-    SlungLoad::seed_container()
+    SlungLoad::container_8x8x20()
 }
 
 /// The FORMATS example in SI units (m, N, kg/m³).

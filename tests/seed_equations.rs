@@ -16,8 +16,8 @@ use stability::Poly;
 /// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container,
 /// with the example's aerodynamics standing in for Poli & Cromack's data,
 /// which the seed uses but does not print.
-fn seed_container() -> SlungLoad {
-    SlungLoad::seed_container()
+fn container_8x8x20() -> SlungLoad {
+    SlungLoad::container_8x8x20()
 }
 
 /// `10^e` for `e` uniform in `lo..hi`: a value spread over decades.
@@ -334,7 +334,7 @@ proptest! {
 /// values are ignored) and `Root::value` is a `Complex<f64>`.
 #[test]
 fn lateral_determinant_agrees_with_lu_at_complex_points() {
-    let system = seed_container();
+    let system = container_8x8x20();
     let template = stability::hurwitz_matrix(&[0.0; 5]);
     assert_eq!(template.shape(), (4, 4));
     // ±i, as nalgebra computes them: which complex number exactly does not
@@ -409,8 +409,8 @@ fn rounds_to(x: f64, decimals: i32, printed: f64) -> bool {
 /// C/m = (Lx² + Ly²)/12, the 38.67 of Eq. (7)), `(Ly² + Lz²)/12 = 10.67`
 /// (A/m); Eq. (7)'s `1372 ≈ 4g · 10.67` and `32.2 ≈ g`.
 #[test]
-fn seed_container_constants() {
-    let system = seed_container();
+fn container_8x8x20_constants() {
+    let system = container_8x8x20();
     let mass = system.mass(&Wheel::none());
     assert_eq!(mass.m, 10_000.0 / 32.174);
     assert_eq!((mass.m1, mass.c1, mass.h), (0.0, 0.0, 0.0));
@@ -446,7 +446,7 @@ fn seed_container_constants() {
 /// "110.9 = 1.933·57.3" is 110.76).
 #[test]
 fn seed_eq6_constants() {
-    let system = seed_container();
+    let system = container_8x8x20();
     let mass = system.mass(&Wheel::none());
     let pitch_over_chord = mass.b_pitch / mass.m / system.aero.reference_length;
     assert!(rounds_to(pitch_over_chord, 3, 1.933), "{pitch_over_chord}");
@@ -461,7 +461,7 @@ fn seed_eq6_constants() {
 /// D/W 0.01–0.2 and cables 10–1000 ft, with and without a wheel.
 #[test]
 fn every_coefficient_is_positive_with_the_seeds_aerodynamics() {
-    let system = seed_container();
+    let system = container_8x8x20();
     let wheels = [
         Wheel::none(),
         Wheel {

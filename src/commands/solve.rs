@@ -62,7 +62,7 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
         ),
         (
             "front.csv",
-            report::front::front_csv_of_run(&solution, &run),
+            report::front::front_csv_of_run(&problem, &solution, &run),
         ),
         (
             "front.svg",

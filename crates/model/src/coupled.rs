@@ -53,7 +53,7 @@
 //! use slungwheel_model::{CoupledMass, SlungLoad, SpinAxis, Wheel, WheelShape};
 //! use slungwheel_model::{coupled_characteristic, lateral_quartic, longitudinal_quartic};
 //!
-//! let system = SlungLoad::seed_container();
+//! let system = SlungLoad::container_8x8x20();
 //! let disk = Wheel { shape: WheelShape::Disk, fraction: 0.1, radius: 3.5, spin: 30.0 };
 //! let flight = system.flight(0.1);
 //! // Along pitch: Eq. (3) times Eq. (4); the constant terms show it.
@@ -495,7 +495,7 @@ mod tests {
 
     #[test]
     fn along_pitch_the_tensor_is_that_of_the_pitch_axis_model() {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         for wheel in [Wheel::none(), heavy_disk(30.0)] {
             let mass = system.mass(&wheel);
             for axis in [SpinAxis::Pitch, SpinAxis::tilt(0.0, 0.0).unwrap()] {
@@ -515,7 +515,7 @@ mod tests {
 
     #[test]
     fn the_wheel_tensor_keeps_its_trace_and_its_principal_axis() {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let wheel = heavy_disk(30.0);
         let parts: MassParts<f64> = family::mass_parts(
             &system,
@@ -550,7 +550,7 @@ mod tests {
 
     #[test]
     fn a_disk_of_the_largest_radius_about_an_axis_touches_the_box_and_stays_in_it() {
-        let load = SlungLoad::seed_container().load;
+        let load = SlungLoad::container_8x8x20().load;
         let half = [load.length / 2.0, load.width / 2.0, load.height / 2.0];
         assert_eq!(load.max_wheel_radius_about([0.0, 1.0, 0.0]), 4.0);
         for axis in [
@@ -596,7 +596,7 @@ mod tests {
     /// moments workless.
     #[test]
     fn the_rotational_block_is_the_tensor_and_the_skew_matrix_of_h() {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let axis = SpinAxis::vector([0.4, 0.7, -0.6]).unwrap();
         let mass = CoupledMass::new(&system, &heavy_disk(30.0), &axis);
         let matrix = coupled_matrix(&mass, &system.flight(0.05), 90.0);
@@ -624,7 +624,7 @@ mod tests {
     fn in_natural_units_and_in_intervals_it_is_the_same_polynomial() {
         use crate::family::AeroConstants;
         use stability::Interval;
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let wheel = heavy_disk(30.0);
         let e = SpinAxis::tilt(20.0, 10.0).unwrap().unit_vector();
         let (delta, l) = (0.05, 80.0);
@@ -663,7 +663,7 @@ mod tests {
 
     #[test]
     fn the_leading_coefficient_is_m2_l2_det_i_over_ixx() {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let flight = system.flight(0.07);
         let mass = CoupledMass::new(
             &system,

@@ -403,7 +403,7 @@ mod tests {
     }
 
     fn aero() -> Aero {
-        SlungLoad::seed_container().aero
+        SlungLoad::container_8x8x20().aero
     }
 
     #[test]

@@ -23,7 +23,7 @@
 //!
 //! ```
 //! use slungwheel_model::{SlungLoad, Wheel};
-//! let system = SlungLoad::seed_container();
+//! let system = SlungLoad::container_8x8x20();
 //! let flight = system.flight(0.05);
 //! let mass = system.mass(&Wheel::none());
 //! let lateral = slungwheel_model::lateral_quartic(&mass, &flight, 100.0);

@@ -25,7 +25,7 @@
 //!
 //! ```
 //! use slungwheel_model::{SlungLoad, StateSpace, Wheel};
-//! let system = SlungLoad::seed_container();
+//! let system = SlungLoad::container_8x8x20();
 //! let lateral = StateSpace::lateral(&system.mass(&Wheel::none()), &system.flight(0.05), 100.0);
 //! assert_eq!(lateral.a.shape(), (6, 6));
 //! assert_eq!(lateral.states[0].name, "sway_velocity");
@@ -213,7 +213,7 @@ mod tests {
     /// and a weaker side force, so that nothing here is tuned to one case.
     fn systems() -> [SlungLoad; 2] {
         [
-            SlungLoad::seed_container(),
+            SlungLoad::container_8x8x20(),
             SlungLoad {
                 units: Units::Si,
                 load: Load {
@@ -455,7 +455,7 @@ mod tests {
     #[test]
     fn the_response_keeps_the_roll_momentum_and_runs_backwards_to_the_start() {
         use lateral::*;
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let wheel = wheels()[1];
         let mass = system.mass(&wheel);
         let model = StateSpace::lateral(&mass, &system.flight(0.06), 80.0);

@@ -72,6 +72,24 @@ impl Units {
         }
     }
 
+    /// Unit in which airspeeds are given and reported: knots for
+    /// imperial (pilots' unit), m/s for SI.
+    pub fn airspeed(self) -> &'static str {
+        match self {
+            Units::Imperial => "kt",
+            Units::Si => "m/s",
+        }
+    }
+
+    /// One airspeed unit in the speed unit: 1 kt = 1852 m per hour
+    /// = 1852/(3600 · 0.3048) ft/s exactly; 1 for SI.
+    pub fn speed_per_airspeed(self) -> f64 {
+        match self {
+            Units::Imperial => 1852.0 / (3600.0 * 0.3048),
+            Units::Si => 1.0,
+        }
+    }
+
     /// Unit of angular momentum.
     pub fn angular_momentum(self) -> &'static str {
         match self {
@@ -329,7 +347,7 @@ impl SlungLoad {
     /// The seed's 8×8×20 ft, 10 000 lbf container (uniform box) with the
     /// aerodynamics of `problems/container-8x8x20.toml`, which stand in for
     /// Poli & Cromack's data (the seed uses them but does not print them).
-    pub fn seed_container() -> Self {
+    pub fn container_8x8x20() -> Self {
         SlungLoad {
             units: Units::Imperial,
             load: Load {
@@ -377,9 +395,46 @@ impl SlungLoad {
         }
     }
 
+    /// The airspeed `U0` at δ = D/W, in [`Units::airspeed`] (kt or m/s):
+    /// from `D = δW = ½ρU0²·S·CD`.
+    pub fn airspeed(&self, drag_to_weight: f64) -> f64 {
+        self.flight(drag_to_weight).u0 / self.units.speed_per_airspeed()
+    }
+
+    /// The D/W flown at airspeed `airspeed` (kt or m/s), the inverse of
+    /// [`SlungLoad::airspeed`]: `δ = ρU0²·S·CD/(2W)`, increasing in `U0`.
+    pub fn drag_to_weight_at(&self, airspeed: f64) -> f64 {
+        let a = &self.aero;
+        let u0 = airspeed * self.units.speed_per_airspeed();
+        a.air_density * u0 * u0 * a.reference_area * a.cd / (2.0 * self.load.weight)
+    }
+
     /// Steady flight and stability derivatives at δ = D/W, in the
     /// problem's units.
     pub fn flight(&self, drag_to_weight: f64) -> FlightCondition {
         FlightCondition::new(&AeroConstants::new(self, &Scales::PHYSICAL), drag_to_weight)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 60 kt is 101.27 ft/s; the container's drag there, ½ρU²·S·CD, is
+    /// 624 lbf of its 10 000 lbf, worked out by hand from the definition.
+    #[test]
+    fn airspeed_and_drag_to_weight_are_inverse() {
+        let system = SlungLoad::container_8x8x20();
+        let u = 60.0 * 6076.115_485_564_304 / 3600.0;
+        let drag = 0.5 * 0.002377 * u * u * 64.0 * 0.8;
+        let delta = system.drag_to_weight_at(60.0);
+        assert!((delta - drag / 10_000.0).abs() <= 1e-15, "{delta}");
+        assert!((system.airspeed(delta) - 60.0).abs() <= 1e-12);
+        for delta in [0.03, 0.1, 2.0] {
+            let back = system.drag_to_weight_at(system.airspeed(delta));
+            assert!((back - delta).abs() <= 1e-15 * delta.max(1.0), "{delta}");
+        }
+        assert_eq!(Units::Si.speed_per_airspeed(), 1.0);
+        assert_eq!(Units::Imperial.airspeed(), "kt");
     }
 }

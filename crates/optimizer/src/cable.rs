@@ -196,7 +196,7 @@ mod tests {
     /// depend on it).
     #[test]
     fn a_box_too_large_for_floating_point_ends_the_scan() {
-        let mut system = SlungLoad::seed_container();
+        let mut system = SlungLoad::container_8x8x20();
         let plain = Requirement {
             kind: Kind::Hurwitz,
             value: 0.0,

@@ -15,6 +15,7 @@ pub mod margins;
 pub mod problem;
 pub mod proof;
 pub mod requirement;
+pub mod sensitivity;
 pub mod shown;
 pub mod solver;
 pub mod spin;

@@ -1,5 +1,5 @@
-//! The sizing problem as a problem file states it (FORMATS.md, "Problem
-//! file"; DESIGN §3): the slung system, the flight envelope every design
+//! The sizing problem as a problem file states it (every key is listed in
+//! docs/formats.md): the slung system, the flight envelope every design
 //! must survive, the bounds on the wheel, the margins required of each mode
 //! and how many Pareto points to report.
 //!
@@ -104,6 +104,13 @@ pub struct Problem {
     pub front: FrontSettings,
     /// The installed drive to size with the wheel (`[drive]`), if given.
     pub drive: Option<DriveSpec>,
+    /// `envelope.airspeed` as the file gave it, in [`Units::airspeed`]
+    /// (kt or m/s), when it gave airspeeds instead of D/W;
+    /// `envelope.drag_to_weight` then holds the equivalent D/W range.
+    pub airspeed: Option<Range>,
+    /// SHA-256 of the file's bytes, in lowercase hexadecimal: which file
+    /// produced a result.
+    pub sha256: String,
 }
 
 const TOP_KEYS: &[&str] = &[
@@ -128,8 +135,14 @@ const AERO_KEYS: &[&str] = &[
     "cn_beta",
     "air_density",
 ];
-const ENVELOPE_KEYS: &[&str] = &["drag_to_weight", "cable_length"];
-const WHEEL_KEYS: &[&str] = &["shape", "radius", "weight_fraction", "max_tip_speed"];
+const ENVELOPE_KEYS: &[&str] = &["drag_to_weight", "airspeed", "cable_length"];
+const WHEEL_KEYS: &[&str] = &[
+    "shape",
+    "radius",
+    "weight_fraction",
+    "wheel_fraction",
+    "max_tip_speed",
+];
 const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal"];
 const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "half_time", "damping"];
 const FRONT_KEYS: &[&str] = &["points"];
@@ -190,7 +203,9 @@ impl Problem {
             .one_of(&[Units::Imperial, Units::Si], Units::name)?;
         let load = read_load(&root.section("load", LOAD_KEYS)?, units)?;
         let aero = read_aero(&root.section("aero", AERO_KEYS)?)?;
-        let envelope = read_envelope(&root.section("envelope", ENVELOPE_KEYS)?, &load, units)?;
+        let system = SlungLoad { units, load, aero };
+        let (envelope, airspeed) =
+            read_envelope(&root.section("envelope", ENVELOPE_KEYS)?, &system)?;
         let wheel = read_wheel(&root.section("wheel", WHEEL_KEYS)?, &load, units)?;
         let stability = read_stability(&root.section("stability", STABILITY_KEYS)?)?;
         let front = match root.optional("front") {
@@ -203,12 +218,14 @@ impl Problem {
             .transpose()?;
         Ok(Problem {
             name,
-            system: SlungLoad { units, load, aero },
+            system,
             envelope,
             wheel,
             stability,
             front,
             drive,
+            airspeed,
+            sha256: sha256_hex(text.as_bytes()),
         })
     }
 
@@ -216,22 +233,42 @@ impl Problem {
     /// most [`MAX_FILE_BYTES`] are read: a longer file is refused without
     /// reading the rest.
     pub fn from_file(path: &Path) -> Result<Problem, ProblemError> {
-        let io_error = |source| ProblemError::Io {
+        let file = std::fs::File::open(path).map_err(|source| ProblemError::Io {
             path: path.to_owned(),
             source,
-        };
+        })?;
+        Problem::from_reader(file, path)
+    }
+
+    /// Reads and validates a problem from `reader` (standard input, say),
+    /// with the limit of [`Problem::from_file`]; `name` stands for it in
+    /// messages.
+    pub fn from_reader(reader: impl Read, name: &Path) -> Result<Problem, ProblemError> {
         let mut bytes = Vec::new();
-        std::fs::File::open(path)
-            .and_then(|file| file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
-            .map_err(io_error)?;
+        reader
+            .take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|source| ProblemError::Io {
+                path: name.to_owned(),
+                source,
+            })?;
         if bytes.len() as u64 > MAX_FILE_BYTES {
             return Err(ProblemError::TooLarge {
-                path: path.to_owned(),
+                path: name.to_owned(),
                 limit: MAX_FILE_BYTES,
             });
         }
         Problem::from_toml_str(&utf8(&bytes)?)
     }
+}
+
+/// SHA-256 of `bytes` as 64 lowercase hexadecimal digits.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::Digest as _;
+    sha2::Sha256::digest(bytes)
+        .iter()
+        .map(|byte| format!("{byte:02x}"))
+        .collect()
 }
 
 /// The file's bytes as text; invalid UTF-8 is a syntax error at its place.
@@ -339,16 +376,68 @@ pub const MAX_DRAG_TO_WEIGHT: f64 = 10.0;
 /// lengths are searched (`cable` module) and margins stay representable.
 pub const MAX_CABLE_IN_BOX_LENGTHS: f64 = 1e5;
 
-fn read_envelope(envelope: &Section, load: &Load, units: Units) -> Result<Envelope, ProblemError> {
-    let delta_field = envelope.required("drag_to_weight")?;
-    let drag_to_weight = delta_field.positive_range()?;
-    if drag_to_weight.hi > MAX_DRAG_TO_WEIGHT {
-        return Err(delta_field.error(format!(
-            "high end {} is out of range; expected 0 < low <= high <= {MAX_DRAG_TO_WEIGHT} \
-             (beyond that the cable trails within 6° of the horizontal)",
-            Shown(drag_to_weight.hi)
-        )));
-    }
+/// The envelope, and the airspeed range when the file gave airspeeds: it
+/// gives exactly one of `drag_to_weight` and `airspeed` (kt or m/s), the
+/// latter converted through `D = ½ρU0²·S·CD`, which is increasing in `U0`,
+/// so that a range of airspeeds is the range of D/W between its ends'.
+fn read_envelope(
+    envelope: &Section,
+    system: &SlungLoad,
+) -> Result<(Envelope, Option<Range>), ProblemError> {
+    let (load, units) = (&system.load, system.units);
+    let (drag_to_weight, airspeed) = match (
+        envelope.optional("drag_to_weight"),
+        envelope.optional("airspeed"),
+    ) {
+        (Some(delta_field), None) => {
+            let drag_to_weight = delta_field.positive_range()?;
+            if drag_to_weight.hi > MAX_DRAG_TO_WEIGHT {
+                return Err(delta_field.error(format!(
+                    "high end {} is out of range; expected 0 < low <= high <= \
+                     {MAX_DRAG_TO_WEIGHT} (beyond that the cable trails within 6° of the \
+                     horizontal)",
+                    Shown(drag_to_weight.hi)
+                )));
+            }
+            (drag_to_weight, None)
+        }
+        (None, Some(speed_field)) => {
+            let speeds = speed_field.positive_range()?;
+            let drag_to_weight = Range {
+                lo: system.drag_to_weight_at(speeds.lo),
+                hi: system.drag_to_weight_at(speeds.hi),
+            };
+            let unit = units.airspeed();
+            if !(drag_to_weight.lo > 0.0 && drag_to_weight.hi <= MAX_DRAG_TO_WEIGHT) {
+                return Err(speed_field.error(format!(
+                    "[{}, {}] {unit} is D/W [{}, {}] for this box (D = ½ρU0²·S·CD); expected \
+                     0 < D/W <= {MAX_DRAG_TO_WEIGHT}, that is airspeeds up to {} {unit}",
+                    Shown(speeds.lo),
+                    Shown(speeds.hi),
+                    Shown(drag_to_weight.lo),
+                    Shown(drag_to_weight.hi),
+                    Shown(system.airspeed(MAX_DRAG_TO_WEIGHT)),
+                )));
+            }
+            (drag_to_weight, Some(speeds))
+        }
+        (Some(_), Some(_)) => {
+            return Err(field_error(
+                child_path(&envelope.path, "drag_to_weight"),
+                "give either envelope.drag_to_weight (D/W) or envelope.airspeed, not both",
+            ));
+        }
+        (None, None) => {
+            return Err(field_error(
+                child_path(&envelope.path, "drag_to_weight"),
+                format!(
+                    "missing; give envelope.drag_to_weight = [low, high] (D/W) or \
+                     envelope.airspeed = [low, high] ({})",
+                    units.airspeed()
+                ),
+            ));
+        }
+    };
     let cable_field = envelope.required("cable_length")?;
     let cable_length = cable_field.positive_range()?;
     let longest = MAX_CABLE_IN_BOX_LENGTHS * load.length.max(load.width).max(load.height);
@@ -361,10 +450,13 @@ fn read_envelope(envelope: &Section, load: &Load, units: Units) -> Result<Envelo
             Shown(longest),
         )));
     }
-    Ok(Envelope {
-        drag_to_weight,
-        cable_length,
-    })
+    Ok((
+        Envelope {
+            drag_to_weight,
+            cable_length,
+        },
+        airspeed,
+    ))
 }
 
 fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds, ProblemError> {
@@ -385,7 +477,21 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
         )));
     }
 
-    let fraction_field = wheel.required("weight_fraction")?;
+    // `wheel_fraction`, the name of the quantity everywhere else, is
+    // accepted as another spelling of the file's `weight_fraction`.
+    let fraction_field = match (
+        wheel.optional("weight_fraction"),
+        wheel.optional("wheel_fraction"),
+    ) {
+        (Some(field), None) | (None, Some(field)) => field,
+        (Some(_), Some(_)) => {
+            return Err(field_error(
+                child_path(&wheel.path, "wheel_fraction"),
+                "wheel.wheel_fraction is another spelling of wheel.weight_fraction; give one",
+            ));
+        }
+        (None, None) => wheel.required("weight_fraction")?,
+    };
     let weight_fraction = fraction_field.range()?;
     let allowed = "expected 0 <= low <= high < 1";
     if weight_fraction.lo < 0.0 {

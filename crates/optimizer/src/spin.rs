@@ -325,7 +325,7 @@ mod tests {
     use model::{Scales, SlungLoad, WheelShape};
 
     fn setup(delta: f64, l: f64) -> (Inertias<f64>, FlightCondition, f64, Scales) {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let scales = Scales::natural(&system);
         let aero = model::AeroConstants::new(&system, &scales);
         let inertias = family::inertias(&system, WheelShape::Disk, 0.05, 3.0, &scales);

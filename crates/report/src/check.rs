@@ -1,7 +1,7 @@
 //! The `check` command's output for one design: text for people and JSON
 //! for scripts, with the same numbers as a front point of `front.json`.
 
-use model::Wheel;
+use model::{SlungLoad, Units, Wheel};
 use optimizer::check::CheckReport;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
@@ -48,41 +48,49 @@ struct CheckRecord {
 struct PointRecord {
     value: f64,
     drag_to_weight: f64,
+    airspeed: f64,
     cable_length: f64,
 }
 
+/// A limit of the `[wheel]` section the design breaks: the key, the
+/// design's value of the limited quantity, the bound, and its unit.
 #[derive(Serialize)]
 struct LimitRecord {
     key: &'static str,
     value: f64,
     bound: f64,
     upper: bool,
+    unit: &'static str,
 }
 
-fn point(p: &EnvelopePoint) -> PointRecord {
+fn point(system: &SlungLoad, p: &EnvelopePoint) -> PointRecord {
     PointRecord {
         value: p.value,
         drag_to_weight: p.drag_to_weight,
+        airspeed: system.airspeed(p.drag_to_weight),
         cable_length: p.cable_length,
     }
 }
 
-fn verdict_name(check: &RequirementCheck) -> (&'static str, Option<PointRecord>) {
+fn verdict_name(
+    system: &SlungLoad,
+    check: &RequirementCheck,
+) -> (&'static str, Option<PointRecord>) {
     match &check.verdict {
         Verdict::Proven(_) => ("proven", None),
-        Verdict::Fails(at) => ("fails", Some(point(at))),
-        Verdict::Unproven(at) => ("unproven", Some(point(at))),
+        Verdict::Fails(at) => ("fails", Some(point(system, at))),
+        Verdict::Unproven(at) => ("unproven", Some(point(system, at))),
     }
 }
 
-fn checked_mode(report: &ModeReport) -> CheckedMode {
+fn checked_mode(system: &SlungLoad, report: &ModeReport) -> CheckedMode {
     CheckedMode {
-        worst: ModeRecord::new(report),
+        worst: ModeRecord::new(system, report),
         checks: report
             .checks
             .iter()
             .map(|c| {
-                let (verdict, at) = verdict_name(c);
+                let (verdict, at) = verdict_name(system, c);
                 CheckRecord {
                     kind: c.requirement.kind.name(),
                     required: c.requirement.value,
@@ -100,8 +108,8 @@ fn checked_mode(report: &ModeReport) -> CheckedMode {
 pub fn check_json(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Vec<u8> {
     let file = CheckFile {
         wheel: WheelRecord::new(problem, wheel),
-        lateral: checked_mode(&report.lateral),
-        longitudinal: checked_mode(&report.longitudinal),
+        lateral: checked_mode(&problem.system, &report.lateral),
+        longitudinal: checked_mode(&problem.system, &report.longitudinal),
         limits: report
             .limits
             .iter()
@@ -110,6 +118,7 @@ pub fn check_json(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Vec
                 value: l.value,
                 bound: l.bound,
                 upper: l.upper,
+                unit: limit_unit(problem.system.units, l.key),
             })
             .collect(),
         pass: report.pass(),
@@ -118,6 +127,24 @@ pub fn check_json(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Vec
     let mut json = serde_json::to_vec_pretty(&file).expect("plain structs serialise to JSON");
     json.push(b'\n');
     json
+}
+
+/// The unit of the quantity a `[wheel]` key limits.
+fn limit_unit(units: Units, key: &str) -> &'static str {
+    match key {
+        "wheel.radius" => units.length(),
+        "wheel.max_tip_speed" => units.speed(),
+        _ => "",
+    }
+}
+
+/// What a `[wheel]` key limits, in words.
+fn limited_quantity(key: &str) -> &'static str {
+    match key {
+        "wheel.radius" => "radius",
+        "wheel.max_tip_speed" => "tip speed ω1·r",
+        _ => "wheel fraction W1/W",
+    }
 }
 
 fn number(x: f64) -> String {
@@ -156,16 +183,21 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
         &problem.envelope.cable_length,
     );
     out += &format!(
-        "envelope: D/W {}–{}, cable {}–{} {ft}\n",
+        "envelope: D/W {}–{} (airspeed U0 {}–{} {}), cable {}–{} {ft}\n",
         number(d.lo),
         number(d.hi),
+        significant(problem.system.airspeed(d.lo), 4),
+        significant(problem.system.airspeed(d.hi), 4),
+        units.airspeed(),
         number(l.lo),
         number(l.hi)
     );
     let at = |p: &EnvelopePoint| {
         format!(
-            "at D/W {}, cable {} {ft}",
+            "at D/W {} (U0 {} {}), cable {} {ft}",
             number(p.drag_to_weight),
+            significant(problem.system.airspeed(p.drag_to_weight), 4),
+            units.airspeed(),
             number(p.cable_length)
         )
     };
@@ -218,12 +250,14 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
         );
     }
     for limit in &report.limits {
+        let unit = limit_unit(units, limit.key);
         out += &format!(
-            "limit {}: {} is {} the allowed {} — FAIL\n",
+            "limit {}: {} {} is {} the allowed {} — FAIL\n",
             limit.key,
-            number(limit.value),
+            limited_quantity(limit.key),
+            with_unit(limit.value, unit),
             if limit.upper { "above" } else { "below" },
-            number(limit.bound)
+            with_unit(limit.bound, unit)
         );
     }
     out += if report.pass() {

@@ -1,75 +1,220 @@
 //! The shortest stable cable against the drag-to-weight ratio, for each
-//! mode, with and without a wheel: `curves.csv` and `curves.svg`, the
-//! seed's Figs. 2–6.
+//! mode, with and without a wheel: `curves.csv` and `curves.svg`, Figs.
+//! 2–6 of Micale and Poli; and the shortest cable meeting each requirement
+//! of the problem file.
 
 use model::{Mode, SlungLoad, Wheel};
 use optimizer::cable::{StableCables, stable_cable_lengths};
 use optimizer::problem::Problem;
 use optimizer::requirement::{Kind, Requirement};
+use optimizer::sensitivity::requirement_name;
 use plotters::prelude::*;
+use serde::Serialize;
 
 use crate::ReportError;
 use crate::plot::{CAPTION_SIZE, FIGURE_SIZE, FONT, LABEL_SIZE, log_axis, padded};
 use crate::text::significant;
 
-/// The columns of `curves.csv`, in order: the three of FORMATS.md, then the
-/// upper end of each mode's first stable interval (`inf` when unbounded).
+/// The first columns of `curves.csv`, in order: D/W and each mode's
+/// shortest stable cable (the original three), the upper end of each
+/// mode's first stable interval, and the airspeed `U0` at that D/W. Then
+/// come two columns per requirement of the file ([`curves_csv_header`]).
 pub const CURVES_CSV_HEADER: &str = "drag_to_weight,lateral_cable_min,longitudinal_cable_min,\
-lateral_cable_max,longitudinal_cable_max";
+lateral_cable_max,longitudinal_cable_max,airspeed";
 
-/// The stable cable lengths of both modes at one drag-to-weight ratio.
+/// The stable cable lengths of both modes at one drag-to-weight ratio,
+/// and the lengths meeting each requirement of the problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurveRow {
     /// δ = D/W.
     pub drag_to_weight: f64,
-    /// Lateral quartic, seed Eq. (4).
+    /// `U0` at δ, kt or m/s.
+    pub airspeed: f64,
+    /// Lateral quartic, Eq. (4), plain stability.
     pub lateral: StableCables,
-    /// Longitudinal quartic, seed Eq. (3).
+    /// Longitudinal quartic, Eq. (3), plain stability.
     pub longitudinal: StableCables,
+    /// The cable lengths meeting each requirement, in the order of
+    /// [`requirements_of`].
+    pub required: Vec<StableCables>,
+}
+
+/// Every requirement of `problem`, lateral first, each with its mode.
+pub fn requirements_of(problem: &Problem) -> Vec<(Mode, Requirement)> {
+    Mode::ALL
+        .into_iter()
+        .flat_map(|mode| {
+            problem
+                .stability
+                .of(mode)
+                .list
+                .iter()
+                .map(move |r| (mode, *r))
+        })
+        .collect()
 }
 
 impl CurveRow {
-    /// Plain stability (Hurwitz margin above 0), as in the seed's figures,
-    /// of `wheel` on `system` at δ = `drag_to_weight`.
-    pub fn compute(system: &SlungLoad, wheel: &Wheel, drag_to_weight: f64) -> CurveRow {
+    /// Plain stability (Hurwitz margin above 0), as in Figs. 2–6, of
+    /// `wheel` on `system` at δ = `drag_to_weight`, and each of
+    /// `requirements`.
+    pub fn compute(
+        system: &SlungLoad,
+        wheel: &Wheel,
+        drag_to_weight: f64,
+        requirements: &[(Mode, Requirement)],
+    ) -> CurveRow {
         let stability = Requirement {
             kind: Kind::Hurwitz,
             value: 0.0,
         };
-        let stable = |mode| stable_cable_lengths(system, wheel, mode, drag_to_weight, &stability);
+        let meeting = |mode, requirement: &Requirement| {
+            stable_cable_lengths(system, wheel, mode, drag_to_weight, requirement)
+        };
         CurveRow {
             drag_to_weight,
-            lateral: stable(Mode::Lateral),
-            longitudinal: stable(Mode::Longitudinal),
+            airspeed: system.airspeed(drag_to_weight),
+            lateral: meeting(Mode::Lateral, &stability),
+            longitudinal: meeting(Mode::Longitudinal, &stability),
+            required: requirements
+                .iter()
+                .map(|(mode, requirement)| meeting(*mode, requirement))
+                .collect(),
         }
     }
 }
 
-/// A cable length for the CSV: `inf` for no stable length (or an unbounded
-/// interval), never `NaN`.
+/// The header of `curves.csv`: [`CURVES_CSV_HEADER`], then for each
+/// requirement `<mode>_<kind>_cable_min` and `<mode>_<kind>_cable_max`.
+pub fn curves_csv_header(requirements: &[(Mode, Requirement)]) -> String {
+    let mut header = CURVES_CSV_HEADER.to_owned();
+    for (mode, requirement) in requirements {
+        let name = requirement_name(*mode, requirement.kind);
+        header.push_str(&format!(",{name}_cable_min,{name}_cable_max"));
+    }
+    header
+}
+
+/// A cable length for the CSV: an empty cell for no stable length (or an
+/// unbounded interval), never `inf` (which spreadsheets read as text) nor
+/// `NaN`.
 fn cable_field(length: f64) -> String {
     if length.is_finite() {
         length.to_string()
     } else {
-        "inf".to_owned()
+        String::new()
     }
 }
 
 /// `curves.csv`: the header, then one row per D/W.
-pub fn curves_csv(rows: &[CurveRow]) -> Vec<u8> {
-    let mut csv = format!("{CURVES_CSV_HEADER}\n");
+pub fn curves_csv(requirements: &[(Mode, Requirement)], rows: &[CurveRow]) -> Vec<u8> {
+    let mut csv = curves_csv_header(requirements) + "\n";
     for row in rows {
-        let fields = [
+        let mut fields = vec![
             row.drag_to_weight.to_string(),
             cable_field(row.lateral.shortest()),
             cable_field(row.longitudinal.shortest()),
             cable_field(row.lateral.first_upper()),
             cable_field(row.longitudinal.first_upper()),
+            row.airspeed.to_string(),
         ];
+        for cables in &row.required {
+            fields.push(cable_field(cables.shortest()));
+            fields.push(cable_field(cables.first_upper()));
+        }
         csv.push_str(&fields.join(","));
         csv.push('\n');
     }
     csv.into_bytes()
+}
+
+/// One mode's or requirement's cable lengths in `curves --json`: `null`
+/// for no stable length (`cable_min`) or no upper end (`cable_max`).
+#[derive(Serialize)]
+struct CablesRecord {
+    cable_min: Option<f64>,
+    cable_max: Option<f64>,
+    /// Every interval `[low, high]`, `high` `null` when unbounded.
+    intervals: Vec<(f64, Option<f64>)>,
+}
+
+impl CablesRecord {
+    fn new(cables: &StableCables) -> Self {
+        let finite = |x: f64| x.is_finite().then_some(x);
+        CablesRecord {
+            cable_min: finite(cables.shortest()),
+            cable_max: finite(cables.first_upper()),
+            intervals: cables
+                .intervals
+                .iter()
+                .map(|&(lo, hi)| (lo, finite(hi)))
+                .collect(),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct CurveRecord {
+    drag_to_weight: f64,
+    airspeed: f64,
+    lateral: CablesRecord,
+    longitudinal: CablesRecord,
+    /// By `<mode>_<kind>`.
+    required: std::collections::BTreeMap<String, CablesRecord>,
+}
+
+#[derive(Serialize)]
+struct CurvesFile {
+    problem: String,
+    units: &'static str,
+    /// `null` for the box alone.
+    wheel: Option<crate::front::WheelRecord>,
+    rows: Vec<CurveRecord>,
+    units_of: CurvesUnits,
+}
+
+#[derive(Serialize)]
+struct CurvesUnits {
+    cable_length: &'static str,
+    airspeed: &'static str,
+}
+
+/// `curves --json`: the rows of `curves.csv` with every stable interval.
+pub fn curves_json(
+    problem: &Problem,
+    wheel: Option<&Wheel>,
+    requirements: &[(Mode, Requirement)],
+    rows: &[CurveRow],
+) -> Vec<u8> {
+    let units = problem.system.units;
+    let file = CurvesFile {
+        problem: problem.name.clone(),
+        units: units.name(),
+        wheel: wheel.map(|w| crate::front::WheelRecord::new(problem, w)),
+        rows: rows
+            .iter()
+            .map(|row| CurveRecord {
+                drag_to_weight: row.drag_to_weight,
+                airspeed: row.airspeed,
+                lateral: CablesRecord::new(&row.lateral),
+                longitudinal: CablesRecord::new(&row.longitudinal),
+                required: requirements
+                    .iter()
+                    .zip(&row.required)
+                    .map(|((mode, r), cables)| {
+                        (requirement_name(*mode, r.kind), CablesRecord::new(cables))
+                    })
+                    .collect(),
+            })
+            .collect(),
+        units_of: CurvesUnits {
+            cable_length: units.length(),
+            airspeed: units.airspeed(),
+        },
+    };
+    let mut json = serde_json::to_vec_pretty(&file).expect("plain structs serialise to JSON");
+    json.push(b'\n');
+    json
 }
 
 /// One plotted curve: which rows, which mode, how it looks.
@@ -258,38 +403,66 @@ mod tests {
         }
     }
 
+    fn row(drag_to_weight: f64, lateral: StableCables, longitudinal: StableCables) -> CurveRow {
+        CurveRow {
+            drag_to_weight,
+            airspeed: 40.0,
+            lateral,
+            longitudinal,
+            required: Vec::new(),
+        }
+    }
+
     fn hand_made_rows() -> Vec<CurveRow> {
         vec![
-            CurveRow {
-                drag_to_weight: 0.03,
-                lateral: cables(&[(51.5, f64::INFINITY)]),
-                longitudinal: cables(&[]),
-            },
-            CurveRow {
-                drag_to_weight: 0.1,
-                lateral: cables(&[(15.25, 400.0), (900.0, f64::INFINITY)]),
-                longitudinal: cables(&[(0.0, f64::INFINITY)]),
-            },
+            row(0.03, cables(&[(51.5, f64::INFINITY)]), cables(&[])),
+            row(0.1, cables(&[(15.25, 400.0), (900.0, f64::INFINITY)]), cables(&[(0.0, f64::INFINITY)])),
         ]
     }
 
     #[test]
-    fn csv_has_the_formats_columns_first_and_writes_inf() {
-        let csv = String::from_utf8(curves_csv(&hand_made_rows())).unwrap();
+    fn csv_has_the_original_columns_first_and_empty_cells_for_no_length() {
+        let mut rows = hand_made_rows();
+        rows[0].required = vec![cables(&[(80.0, f64::INFINITY)])];
+        rows[1].required = vec![cables(&[])];
+        let damping = Requirement {
+            kind: Kind::Damping,
+            value: 0.003,
+        };
+        let csv = String::from_utf8(curves_csv(&[(Mode::Lateral, damping)], &rows)).unwrap();
         assert_eq!(
             csv,
             "drag_to_weight,lateral_cable_min,longitudinal_cable_min,\
-             lateral_cable_max,longitudinal_cable_max\n\
-             0.03,51.5,inf,inf,inf\n\
-             0.1,15.25,0,400,inf\n"
+             lateral_cable_max,longitudinal_cable_max,airspeed,\
+             lateral_damping_cable_min,lateral_damping_cable_max\n\
+             0.03,51.5,,,,40,80,\n\
+             0.1,15.25,0,400,,40,,\n"
         );
-        assert!(!csv.to_lowercase().contains("nan"));
+        assert!(!csv.to_lowercase().contains("nan") && !csv.contains("inf"));
+    }
+
+    #[test]
+    fn json_says_null_where_the_csv_is_empty() {
+        let problem = container();
+        let json: serde_json::Value =
+            serde_json::from_slice(&curves_json(&problem, None, &[], &hand_made_rows())).unwrap();
+        let first = &json["rows"][0];
+        assert_eq!(first["lateral"]["cable_min"], 51.5);
+        assert_eq!(first["lateral"]["cable_max"], serde_json::Value::Null);
+        assert_eq!(first["longitudinal"]["cable_min"], serde_json::Value::Null);
+        assert_eq!(
+            json["rows"][1]["lateral"]["intervals"],
+            serde_json::json!([[15.25, 400.0], [900.0, null]])
+        );
+        assert_eq!(json["wheel"], serde_json::Value::Null);
+        assert_eq!(json["units_of"]["airspeed"], "kt");
     }
 
     #[test]
     fn computed_rows_match_the_cable_module() {
         let problem = container();
-        let row = CurveRow::compute(&problem.system, &Wheel::none(), 0.05);
+        let requirements = requirements_of(&problem);
+        let row = CurveRow::compute(&problem.system, &Wheel::none(), 0.05, &requirements);
         let plain = Requirement {
             kind: Kind::Hurwitz,
             value: 0.0,
@@ -298,6 +471,20 @@ mod tests {
             stable_cable_lengths(&problem.system, &Wheel::none(), Mode::Lateral, 0.05, &plain);
         assert_eq!(row.lateral, expected);
         assert_eq!(row.drag_to_weight, 0.05);
+        assert_eq!(row.airspeed, problem.system.airspeed(0.05));
+        // The file's lateral η ≥ 0.01 needs a longer cable than η > 0.
+        assert_eq!(requirements.len(), 2);
+        assert_eq!(
+            row.required[0],
+            stable_cable_lengths(
+                &problem.system,
+                &Wheel::none(),
+                Mode::Lateral,
+                0.05,
+                &requirements[0].1
+            )
+        );
+        assert!(row.required[0].shortest() > row.lateral.shortest());
     }
 
     #[test]
@@ -312,7 +499,9 @@ mod tests {
         let rows = hand_made_rows();
         let with_wheel: Vec<CurveRow> = [0.03, 0.06, 0.1]
             .iter()
-            .map(|&drag_to_weight| CurveRow::compute(&problem.system, &wheel, drag_to_weight))
+            .map(|&drag_to_weight| {
+                CurveRow::compute(&problem.system, &wheel, drag_to_weight, &[])
+            })
             .collect();
         let label = "wheel W1/W 0.05, r 3.5 ft, 100 rad/s";
         let svg = curves_svg(&problem, &rows, Some(&with_wheel), Some(label)).unwrap();
@@ -338,26 +527,10 @@ mod tests {
     #[test]
     fn segments_break_at_missing_lengths() {
         let rows = vec![
-            CurveRow {
-                drag_to_weight: 0.01,
-                lateral: cables(&[(40.0, f64::INFINITY)]),
-                longitudinal: cables(&[]),
-            },
-            CurveRow {
-                drag_to_weight: 0.02,
-                lateral: cables(&[]),
-                longitudinal: cables(&[]),
-            },
-            CurveRow {
-                drag_to_weight: 0.03,
-                lateral: cables(&[(30.0, f64::INFINITY)]),
-                longitudinal: cables(&[]),
-            },
-            CurveRow {
-                drag_to_weight: 0.04,
-                lateral: cables(&[(20.0, f64::INFINITY)]),
-                longitudinal: cables(&[]),
-            },
+            row(0.01, cables(&[(40.0, f64::INFINITY)]), cables(&[])),
+            row(0.02, cables(&[]), cables(&[])),
+            row(0.03, cables(&[(30.0, f64::INFINITY)]), cables(&[])),
+            row(0.04, cables(&[(20.0, f64::INFINITY)]), cables(&[])),
         ];
         let curve = |mode| Curve {
             rows: &rows,

@@ -1,19 +1,29 @@
 //! `front.json` and `front.csv`: the Pareto front with full precision.
 //! Every key and column is listed, with its unit, in docs/formats.md.
 
-use model::{Mode, Units};
+use std::collections::BTreeMap;
+
+use model::{Mode, SlungLoad, Units};
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
-use optimizer::{Diagnosis, FrontPoint, ModeReport, Optimality, Solution, Status};
+use optimizer::sensitivity::{CONSTRAINTS, front_slopes, requirement_name, slacks};
+use optimizer::{Active, Diagnosis, FrontPoint, ModeReport, Optimality, Solution, Status};
 use serde::Serialize;
 
 pub use crate::diagnosis::diagnosis_message;
+use crate::input::InputRecord;
 use crate::run::RunId;
 
-/// The columns of `front.csv`, in order: the design, then for each mode
-/// the worst `η`, `ζ`, `σ` and `t½` with where each occurs, then each
-/// mode's proven bound of every requirement kind (empty when not required).
+/// The version of slungwheel that wrote a file.
+pub const TOOL_VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// The columns of `front.csv`, in order: the design and both modes' worst
+/// `η` with where it occurs (the 13 original columns, names and order
+/// kept for users' scripts), the airspeeds of those worst cases, then for
+/// each mode the worst `ζ`, `σ` and `t½` with where each occurs, each
+/// mode's proven bound of every requirement kind (empty when not
+/// required), the active constraints, `dE/dW1` and the unit system.
 pub fn front_csv_header() -> String {
     let mut columns: Vec<String> = [
         "wheel_weight",
@@ -29,22 +39,26 @@ pub fn front_csv_header() -> String {
         "longitudinal_margin",
         "longitudinal_drag_to_weight",
         "longitudinal_cable_length",
+        "lateral_airspeed",
+        "longitudinal_airspeed",
     ]
     .map(String::from)
     .to_vec();
     for mode in Mode::ALL {
         for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
-            let name = format!("{}_{}", mode.name(), kind.name());
+            let name = requirement_name(mode, kind);
             columns.push(name.clone());
             columns.push(format!("{name}_drag_to_weight"));
+            columns.push(format!("{name}_airspeed"));
             columns.push(format!("{name}_cable_length"));
         }
     }
     for mode in Mode::ALL {
         for kind in Kind::ALL {
-            columns.push(format!("{}_{}_proven", mode.name(), kind.name()));
+            columns.push(format!("{}_proven", requirement_name(mode, kind)));
         }
     }
+    columns.extend(["active", "de_dw1", "units"].map(String::from));
     columns.join(",")
 }
 
@@ -55,12 +69,15 @@ struct FrontFile<'a> {
     run_id: Option<&'a str>,
     problem: &'a str,
     units: &'static str,
+    tool_version: &'static str,
+    problem_sha256: &'a str,
     status: &'static str,
     points: Vec<PointRecord>,
     #[serde(skip_serializing_if = "Option::is_none")]
     diagnosis: Option<DiagnosisRecord>,
     solver: SolverRecord,
     units_of: UnitsOf,
+    input: InputRecord,
 }
 
 #[derive(Serialize)]
@@ -75,6 +92,10 @@ struct PointRecord {
     lateral: ModeRecord,
     longitudinal: ModeRecord,
     active: Vec<&'static str>,
+    /// Each inactive constraint's slack, by name.
+    slack: BTreeMap<String, f64>,
+    /// The front's local slope `dE/dW1` (`null` for a one-point front).
+    de_dw1: Option<f64>,
 }
 
 /// A mode's worst cases over the envelope and the proofs of its
@@ -83,6 +104,7 @@ struct PointRecord {
 pub(crate) struct ModeRecord {
     margin: f64,
     drag_to_weight: f64,
+    airspeed: f64,
     cable_length: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     proof: Option<ProofRecord>,
@@ -98,6 +120,7 @@ pub(crate) struct ModeRecord {
 struct KindRecord {
     value: f64,
     drag_to_weight: f64,
+    airspeed: f64,
     cable_length: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     proof: Option<ProofRecord>,
@@ -131,12 +154,13 @@ fn proof_record(report: &ModeReport, kind: Kind) -> Option<ProofRecord> {
 }
 
 impl ModeRecord {
-    pub(crate) fn new(report: &ModeReport) -> Self {
+    pub(crate) fn new(system: &SlungLoad, report: &ModeReport) -> Self {
         let kind_record = |kind: Kind| {
             let worst = report.worst(kind);
             KindRecord {
                 value: worst.value,
                 drag_to_weight: worst.drag_to_weight,
+                airspeed: system.airspeed(worst.drag_to_weight),
                 cable_length: worst.cable_length,
                 proof: proof_record(report, kind),
             }
@@ -144,6 +168,7 @@ impl ModeRecord {
         ModeRecord {
             margin: report.eta.value,
             drag_to_weight: report.eta.drag_to_weight,
+            airspeed: system.airspeed(report.eta.drag_to_weight),
             cable_length: report.eta.cable_length,
             proof: proof_record(report, Kind::Hurwitz),
             damping: kind_record(Kind::Damping),
@@ -197,6 +222,7 @@ struct DiagnosisRecord {
     /// The requirement kind that fails.
     kind: &'static str,
     drag_to_weight: f64,
+    airspeed: f64,
     cable_length: f64,
     margin: f64,
     best_margin: f64,
@@ -236,6 +262,7 @@ impl WheelRecord {
 #[derive(Serialize)]
 struct ShortestCableRecord {
     drag_to_weight: f64,
+    airspeed: f64,
     /// `None` (JSON `null`) when no cable length is stable.
     cable_length: Option<f64>,
     /// Every stable interval `[low, high]`, `high` `null` when unbounded.
@@ -253,7 +280,13 @@ pub(crate) struct UnitsOf {
     angular_momentum: &'static str,
     spin_energy: &'static str,
     cable_length: &'static str,
+    airspeed: &'static str,
+    decay_rate: &'static str,
+    half_time: &'static str,
+    de_dw1: String,
     seconds: &'static str,
+    /// The unit of each slack, by name.
+    slack: BTreeMap<String, &'static str>,
 }
 
 impl UnitsOf {
@@ -266,13 +299,46 @@ impl UnitsOf {
             angular_momentum: units.angular_momentum(),
             spin_energy: units.energy(),
             cable_length: units.length(),
+            airspeed: units.airspeed(),
+            decay_rate: Kind::DecayRate.unit(),
+            half_time: Kind::HalfTime.unit(),
+            de_dw1: format!("{}/{}", units.energy(), units.force()),
             seconds: "s",
+            slack: slack_units(units),
         }
     }
 }
 
+/// The unit of a constraint's quantity (`""` when dimensionless).
+pub(crate) fn constraint_unit(units: Units, constraint: Active) -> &'static str {
+    match constraint {
+        Active::MaxRadius | Active::MinRadius => units.length(),
+        Active::MaxTipSpeed => units.speed(),
+        Active::MaxFraction
+        | Active::MinFraction
+        | Active::LateralMargin
+        | Active::LongitudinalMargin => "",
+    }
+}
+
+/// The unit of every slack a point can have: the limits', and each
+/// requirement kind's on each mode.
+fn slack_units(units: Units) -> BTreeMap<String, &'static str> {
+    let limits = CONSTRAINTS
+        .into_iter()
+        .filter(|c| !matches!(c, Active::LateralMargin | Active::LongitudinalMargin))
+        .map(|c| (c.name().to_owned(), constraint_unit(units, c)));
+    let requirements = Mode::ALL.into_iter().flat_map(|mode| {
+        Kind::ALL
+            .into_iter()
+            .map(move |kind| (requirement_name(mode, kind), kind.unit()))
+    });
+    limits.chain(requirements).collect()
+}
+
 impl PointRecord {
-    fn new(point: &FrontPoint) -> Self {
+    fn new(problem: &Problem, point: &FrontPoint, de_dw1: Option<f64>) -> Self {
+        let system = &problem.system;
         PointRecord {
             wheel_weight: point.wheel_weight,
             wheel_fraction: point.wheel.fraction,
@@ -281,9 +347,19 @@ impl PointRecord {
             tip_speed: point.wheel.tip_speed(),
             angular_momentum: point.angular_momentum,
             spin_energy: point.spin_energy,
-            lateral: ModeRecord::new(&point.lateral),
-            longitudinal: ModeRecord::new(&point.longitudinal),
+            lateral: ModeRecord::new(system, &point.lateral),
+            longitudinal: ModeRecord::new(system, &point.longitudinal),
             active: point.active.iter().map(|active| active.name()).collect(),
+            slack: slacks(
+                problem,
+                &point.wheel,
+                &[&point.lateral, &point.longitudinal],
+                &point.active,
+            )
+            .into_iter()
+            .map(|slack| (slack.name, slack.value))
+            .collect(),
+            de_dw1,
         }
     }
 }
@@ -299,6 +375,7 @@ impl DiagnosisRecord {
                     let length = cables.shortest();
                     ShortestCableRecord {
                         drag_to_weight: *drag_to_weight,
+                        airspeed: problem.system.airspeed(*drag_to_weight),
                         cable_length: length.is_finite().then_some(length),
                         stable_intervals: cables
                             .intervals
@@ -313,6 +390,7 @@ impl DiagnosisRecord {
             mode: diagnosis.mode.name(),
             kind: diagnosis.requirement.kind.name(),
             drag_to_weight: diagnosis.worst.drag_to_weight,
+            airspeed: problem.system.airspeed(diagnosis.worst.drag_to_weight),
             cable_length: diagnosis.worst.cable_length,
             margin: diagnosis.worst.value,
             best_margin: diagnosis.best_value,
@@ -342,15 +420,24 @@ fn render_json(problem: &Problem, solution: &Solution, run_id: Option<&RunId>) -
             ("infeasible", Some(DiagnosisRecord::new(problem, diagnosis)))
         }
     };
+    let slopes = front_slopes(&solution.points);
     let file = FrontFile {
         run_id: run_id.map(RunId::as_str),
         problem: &problem.name,
         units: problem.system.units.name(),
+        tool_version: TOOL_VERSION,
+        problem_sha256: &problem.sha256,
         status,
-        points: solution.points.iter().map(PointRecord::new).collect(),
+        points: solution
+            .points
+            .iter()
+            .zip(slopes)
+            .map(|(point, slope)| PointRecord::new(problem, point, slope))
+            .collect(),
         diagnosis,
         solver: SolverRecord::new(solution),
         units_of: UnitsOf::new(problem.system.units),
+        input: InputRecord::new(problem),
     };
     let mut json = serde_json::to_vec_pretty(&file)
         .expect("plain structs with string keys always serialise to JSON");
@@ -360,7 +447,8 @@ fn render_json(problem: &Problem, solution: &Solution, run_id: Option<&RunId>) -
 
 /// One row of `front.csv`, in the order of [`front_csv_header`]; a kind
 /// not required of a mode has an empty proven bound.
-fn csv_row(point: &FrontPoint) -> Vec<String> {
+fn csv_row(problem: &Problem, point: &FrontPoint, de_dw1: Option<f64>) -> Vec<String> {
+    let system = &problem.system;
     let number = |x: f64| x.to_string();
     let mut row: Vec<String> = [
         point.wheel_weight,
@@ -378,8 +466,20 @@ fn csv_row(point: &FrontPoint) -> Vec<String> {
         row.extend(located(report.eta));
     }
     for report in [&point.lateral, &point.longitudinal] {
+        row.push(number(system.airspeed(report.eta.drag_to_weight)));
+    }
+    for report in [&point.lateral, &point.longitudinal] {
         for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
-            row.extend(located(report.worst(kind)));
+            let p = report.worst(kind);
+            row.extend(
+                [
+                    p.value,
+                    p.drag_to_weight,
+                    system.airspeed(p.drag_to_weight),
+                    p.cable_length,
+                ]
+                .map(number),
+            );
         }
     }
     for report in [&point.lateral, &point.longitudinal] {
@@ -392,6 +492,10 @@ fn csv_row(point: &FrontPoint) -> Vec<String> {
             );
         }
     }
+    let active: Vec<&str> = point.active.iter().map(|a| a.name()).collect();
+    row.push(active.join(";"));
+    row.push(de_dw1.map_or_else(String::new, number));
+    row.push(system.units.name().to_owned());
     row
 }
 
@@ -399,16 +503,16 @@ fn csv_row(point: &FrontPoint) -> Vec<String> {
 /// just the header when the problem is infeasible. A number that is not
 /// finite (a mode that does not decay has `t½ = inf`) is written as an
 /// empty cell.
-pub fn front_csv(solution: &Solution) -> Vec<u8> {
-    render_csv(solution, None)
+pub fn front_csv(problem: &Problem, solution: &Solution) -> Vec<u8> {
+    render_csv(problem, solution, None)
 }
 
 /// [`front_csv`] of the run `run_id`, in a last column `run_id`.
-pub fn front_csv_of_run(solution: &Solution, run_id: &RunId) -> Vec<u8> {
-    render_csv(solution, Some(run_id))
+pub fn front_csv_of_run(problem: &Problem, solution: &Solution, run_id: &RunId) -> Vec<u8> {
+    render_csv(problem, solution, Some(run_id))
 }
 
-fn render_csv(solution: &Solution, run_id: Option<&RunId>) -> Vec<u8> {
+fn render_csv(problem: &Problem, solution: &Solution, run_id: Option<&RunId>) -> Vec<u8> {
     let mut writer = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::new());
@@ -417,8 +521,8 @@ fn render_csv(solution: &Solution, run_id: Option<&RunId>) -> Vec<u8> {
     writer
         .write_record(&header)
         .expect("writing into memory cannot fail");
-    for point in &solution.points {
-        let mut row: Vec<String> = csv_row(point)
+    for (point, slope) in solution.points.iter().zip(front_slopes(&solution.points)) {
+        let mut row: Vec<String> = csv_row(problem, point, slope)
             .into_iter()
             .map(|cell| {
                 if cell.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
@@ -464,9 +568,10 @@ mod tests {
         serde_json::from_slice(bytes).unwrap()
     }
 
-    const MODE_KEYS: [&str; 8] = [
+    const MODE_KEYS: [&str; 9] = [
         "margin",
         "drag_to_weight",
+        "airspeed",
         "cable_length",
         "proof",
         "damping",
@@ -474,17 +579,28 @@ mod tests {
         "half_time",
         "required",
     ];
-    const KIND_KEYS: [&str; 3] = ["value", "drag_to_weight", "cable_length"];
+    const KIND_KEYS: [&str; 4] = ["value", "drag_to_weight", "airspeed", "cable_length"];
+    const FILE_KEYS: [&str; 9] = [
+        "problem",
+        "units",
+        "tool_version",
+        "problem_sha256",
+        "status",
+        "points",
+        "solver",
+        "units_of",
+        "input",
+    ];
 
     #[test]
     fn json_has_the_documented_keys() {
         let problem = container();
         let solution = optimal(&problem);
         let json = parse(&front_json(&problem, &solution));
-        assert_eq!(
-            keys(&json),
-            set(&["problem", "units", "status", "points", "solver", "units_of"])
-        );
+        assert_eq!(keys(&json), set(&FILE_KEYS));
+        assert_eq!(json["tool_version"], TOOL_VERSION);
+        assert_eq!(json["problem_sha256"], problem.sha256.as_str());
+        assert_eq!(json["input"], crate::input::input_json(&problem));
         assert_eq!(json["problem"], problem.name.as_str());
         assert_eq!(json["units"], "imperial");
         assert_eq!(json["status"], "optimal");
@@ -519,6 +635,8 @@ mod tests {
                     "lateral",
                     "longitudinal",
                     "active",
+                    "slack",
+                    "de_dw1",
                 ])
             );
             for mode in ["lateral", "longitudinal"] {
@@ -583,18 +701,9 @@ mod tests {
     fn infeasible_json_has_the_diagnosis_keys() {
         let problem = container();
         let json = parse(&front_json(&problem, &infeasible(longitudinal_diagnosis())));
-        assert_eq!(
-            keys(&json),
-            set(&[
-                "problem",
-                "units",
-                "status",
-                "points",
-                "diagnosis",
-                "solver",
-                "units_of"
-            ])
-        );
+        let mut expected = set(&FILE_KEYS);
+        expected.insert("diagnosis");
+        assert_eq!(keys(&json), expected);
         assert_eq!(json["status"], "infeasible");
         assert_eq!(json["points"], serde_json::json!([]));
         let diagnosis = &json["diagnosis"];
@@ -604,6 +713,7 @@ mod tests {
                 "mode",
                 "kind",
                 "drag_to_weight",
+                "airspeed",
                 "cable_length",
                 "margin",
                 "best_margin",
@@ -636,8 +746,18 @@ mod tests {
         assert_eq!(
             diagnosis["shortest_cable"],
             serde_json::json!([
-                { "drag_to_weight": 0.03, "cable_length": 51.62, "stable_intervals": [[51.62, null]] },
-                { "drag_to_weight": 0.1, "cable_length": null, "stable_intervals": [] },
+                {
+                    "drag_to_weight": 0.03,
+                    "airspeed": problem.system.airspeed(0.03),
+                    "cable_length": 51.62,
+                    "stable_intervals": [[51.62, null]]
+                },
+                {
+                    "drag_to_weight": 0.1,
+                    "airspeed": problem.system.airspeed(0.1),
+                    "cable_length": null,
+                    "stable_intervals": []
+                },
             ])
         );
     }
@@ -654,7 +774,7 @@ mod tests {
     fn csv_starts_with_the_original_columns_and_has_one_row_per_point() {
         let problem = container();
         let solution = optimal(&problem);
-        let csv = String::from_utf8(front_csv(&solution)).unwrap();
+        let csv = String::from_utf8(front_csv(&problem, &solution)).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert!(lines[0].starts_with(
             "wheel_weight,wheel_fraction,radius,spin_rate,tip_speed,angular_momentum,spin_energy,\
@@ -706,8 +826,8 @@ mod tests {
         with.as_object_mut().unwrap().remove("run_id");
         assert_eq!(with, parse(&front_json(&problem, &solution)));
 
-        let csv = String::from_utf8(front_csv_of_run(&solution, &run)).unwrap();
-        let plain = String::from_utf8(front_csv(&solution)).unwrap();
+        let csv = String::from_utf8(front_csv_of_run(&problem, &solution, &run)).unwrap();
+        let plain = String::from_utf8(front_csv(&problem, &solution)).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines[0], format!("{},run_id", front_csv_header()));
         assert_eq!(lines.len(), 1 + solution.points.len());
@@ -717,8 +837,83 @@ mod tests {
     }
 
     #[test]
+    fn each_point_has_the_slack_of_its_inactive_constraints() {
+        let problem = container();
+        let solution = optimal(&problem);
+        let json = parse(&front_json(&problem, &solution));
+        let slack = |k: usize| json["points"][k]["slack"].clone();
+        // Radius and tip speed active: only the others have slack.
+        assert_eq!(
+            keys(&slack(0)),
+            set(&["min_radius", "min_fraction", "max_fraction", "longitudinal_hurwitz"])
+        );
+        let close = |a: &Value, b: f64| (a.as_f64().unwrap() - b).abs() <= 1e-12;
+        assert!(close(&slack(0)["min_radius"], 3.5 - 0.3));
+        assert!(close(&slack(0)["max_fraction"], 0.2 - 0.01));
+        assert!(close(&slack(0)["min_fraction"], 0.01 - 0.002));
+        // The fixture's longitudinal η is 0.2 against a requirement of 0.
+        assert!(close(&slack(0)["longitudinal_hurwitz"], 0.2));
+        assert!(close(&slack(1)["max_tip_speed"], 600.0 - 30.0 * 3.5));
+        assert!(slack(2).get("max_fraction").is_none());
+        assert_eq!(json["units_of"]["slack"]["max_tip_speed"], "ft/s");
+        assert_eq!(json["units_of"]["slack"]["lateral_half_time"], "s");
+        assert_eq!(json["units_of"]["de_dw1"], "ft·lbf/lbf");
+    }
+
+    /// The slope of the parabola through three points, from its
+    /// coefficients solved by Cramer's rule (the code uses Lagrange's form).
+    fn parabola_slope(p: [(f64, f64); 3], at: f64) -> f64 {
+        let det3 = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let rows = p.map(|(x, _)| [x * x, x, 1.0]);
+        let d = det3(rows);
+        let with = |column: usize| {
+            let mut m = rows;
+            for (row, &(_, y)) in m.iter_mut().zip(&p) {
+                row[column] = y;
+            }
+            det3(m) / d
+        };
+        2.0 * with(0) * at + with(1)
+    }
+
+    #[test]
+    fn the_local_slope_is_the_parabola_through_the_neighbours() {
+        let problem = container();
+        let solution = optimal(&problem);
+        let json = parse(&front_json(&problem, &solution));
+        let p: Vec<(f64, f64)> = solution
+            .points
+            .iter()
+            .map(|p| (p.wheel_weight, p.spin_energy))
+            .collect();
+        let slope = |k: usize| json["points"][k]["de_dw1"].as_f64().unwrap();
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
+        assert!(near(slope(0), (p[1].1 - p[0].1) / (p[1].0 - p[0].0)));
+        assert!(near(slope(1), parabola_slope([p[0], p[1], p[2]], p[1].0)));
+        assert!(near(slope(2), (p[2].1 - p[1].1) / (p[2].0 - p[1].0)));
+        assert!(slope(0) < 0.0, "more wheel, less energy");
+
+        let csv = String::from_utf8(front_csv(&problem, &solution)).unwrap();
+        let mut reader = csv::Reader::from_reader(csv.as_bytes());
+        let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+        let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert_eq!(rows[1][column("de_dw1")].parse::<f64>().unwrap(), slope(1));
+        assert_eq!(&rows[0][column("active")], "lateral_margin;max_radius;max_tip_speed");
+        assert_eq!(&rows[0][column("units")], "imperial");
+        assert_eq!(
+            rows[0][column("lateral_airspeed")].parse::<f64>().unwrap(),
+            problem.system.airspeed(0.03)
+        );
+    }
+
+    #[test]
     fn infeasible_csv_is_only_the_header() {
-        let csv = front_csv(&infeasible(lateral_diagnosis()));
+        let csv = front_csv(&container(), &infeasible(lateral_diagnosis()));
         assert_eq!(
             String::from_utf8(csv).unwrap(),
             format!("{}\n", front_csv_header())

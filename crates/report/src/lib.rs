@@ -1,4 +1,4 @@
-//! Reports of a sizing run (DESIGN §4), in the problem's units: the Pareto
+//! Reports of a sizing run, in the problem's units: the Pareto
 //! front as `front.json`, `front.csv` and `front.svg` (wheel weight `W1`
 //! against spin energy `E = ½ C1 ω1²`), a text table for the terminal, and
 //! the shortest stable cable against `D/W` as `curves.csv` / `curves.svg`
@@ -32,7 +32,7 @@
 //! let out = tempfile::tempdir().unwrap();
 //! let files = vec![
 //!     ("front.json", slungwheel_report::front::front_json_of_run(&problem, &solution, &run)),
-//!     ("front.csv", slungwheel_report::front::front_csv_of_run(&solution, &run)),
+//!     ("front.csv", slungwheel_report::front::front_csv_of_run(&problem, &solution, &run)),
 //!     ("front.svg", slungwheel_report::plot::front_svg_of_run(&problem, &solution, &run)?.into_bytes()),
 //! ];
 //! let committed = slungwheel_report::replace_files(&out.path().join("front"), &files)?;
@@ -52,6 +52,7 @@ mod diagnosis;
 pub mod drive;
 pub mod front;
 pub mod html;
+mod input;
 pub mod plot;
 pub mod run;
 pub mod simulate;
@@ -66,6 +67,7 @@ pub use commit::replace_files;
 pub use curves::{CurveRow, curves_csv, curves_svg};
 pub use drive::{drive_csv, drive_json, drive_svg, drive_table};
 pub use front::{diagnosis_message, front_csv, front_json};
+pub use input::input_json;
 pub use plot::front_svg;
 pub use run::RunId;
 pub use table::{front_table, unmet_requirements};

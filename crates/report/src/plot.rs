@@ -372,7 +372,7 @@ mod tests {
             problem.name = name.to_owned();
             let rows: Vec<crate::CurveRow> = [0.03, 0.1]
                 .iter()
-                .map(|&d| crate::CurveRow::compute(&problem.system, &model::Wheel::none(), d))
+                .map(|&d| crate::CurveRow::compute(&problem.system, &model::Wheel::none(), d, &[]))
                 .collect();
             for svg in [
                 front_svg(&problem, &optimal(&problem)).unwrap(),

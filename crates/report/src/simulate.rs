@@ -408,7 +408,7 @@ mod tests {
 
     #[test]
     fn csv_has_time_then_every_state_with_units_and_the_box_alone_after() {
-        let system = SlungLoad::seed_container();
+        let system = SlungLoad::container_8x8x20();
         let wheel = Wheel {
             shape: WheelShape::Disk,
             fraction: 0.05,

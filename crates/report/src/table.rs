@@ -3,6 +3,7 @@
 
 use model::Mode;
 use optimizer::problem::Problem;
+use optimizer::requirement::Kind;
 use optimizer::{FrontPoint, Optimality, Solution, Status};
 
 use crate::diagnosis::diagnosis_message;
@@ -27,42 +28,106 @@ pub(crate) fn table_number(x: f64) -> String {
     }
 }
 
-/// A numeric column: its header and how to read it off a point.
-struct Column {
-    header: String,
-    value: fn(&FrontPoint) -> f64,
+/// Rows a short table shows: this many from each end of the front.
+pub const SHORT_TABLE_END_ROWS: usize = 10;
+
+/// How much of a long front the table shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TableLength {
+    /// The first and last [`SHORT_TABLE_END_ROWS`] points, and a line
+    /// saying how many are left out, when there are more.
+    #[default]
+    Short,
+    /// Every point.
+    Full,
 }
 
-fn columns(problem: &Problem) -> Vec<Column> {
-    let units = problem.system.units;
-    let column = |header: String, value: fn(&FrontPoint) -> f64| Column { header, value };
-    vec![
+/// A numeric column: its header and how to read it off a point.
+struct Column<'a> {
+    header: String,
+    value: Box<dyn Fn(&FrontPoint) -> f64 + 'a>,
+}
+
+fn column<'a>(header: impl Into<String>, value: impl Fn(&FrontPoint) -> f64 + 'a) -> Column<'a> {
+    Column {
+        header: header.into(),
+        value: Box::new(value),
+    }
+}
+
+/// The design, the lateral `η` with where it is worst (D/W, its airspeed
+/// and the cable), the lateral `ζ` and `t½`, the longitudinal `η`, and a
+/// column for every other kind a mode is required to meet.
+fn columns(problem: &Problem) -> Vec<Column<'_>> {
+    let system = &problem.system;
+    let units = system.units;
+    let mut columns = vec![
         column(format!("W1 [{}]", units.force()), |p| p.wheel_weight),
-        column("w".to_owned(), |p| p.wheel.fraction),
+        column("W1/W", |p| p.wheel.fraction),
         column(format!("r [{}]", units.length()), |p| p.wheel.radius),
-        column("ω1 [rad/s]".to_owned(), |p| p.wheel.spin),
+        column("ω1 [rad/s]", |p| p.wheel.spin),
         column(format!("tip [{}]", units.speed()), |p| p.wheel.tip_speed()),
         column(format!("E [{}]", units.energy()), |p| p.spin_energy),
-        column("lateral η".to_owned(), |p| p.lateral.eta.value),
-        column("at D/W".to_owned(), |p| p.lateral.eta.drag_to_weight),
+        column("lateral η", |p| p.lateral.eta.value),
+        column("at D/W", |p| p.lateral.eta.drag_to_weight),
+        column(format!("U0 [{}]", units.airspeed()), move |p| {
+            system.airspeed(p.lateral.eta.drag_to_weight)
+        }),
         column(format!("l [{}]", units.length()), |p| {
             p.lateral.eta.cable_length
         }),
-        column("lateral ζ".to_owned(), |p| p.lateral.damping.value),
-        column("lateral t½ [s]".to_owned(), |p| {
-            p.lateral.half_time().value
-        }),
-        column("longitudinal η".to_owned(), |p| p.longitudinal.eta.value),
-    ]
+        column("lateral ζ", |p| p.lateral.damping.value),
+        column("lateral t½ [s]", |p| p.lateral.half_time().value),
+        column("longitudinal η", |p| p.longitudinal.eta.value),
+    ];
+    let shown = [
+        (Mode::Lateral, Kind::Hurwitz),
+        (Mode::Lateral, Kind::Damping),
+        (Mode::Lateral, Kind::HalfTime),
+        (Mode::Longitudinal, Kind::Hurwitz),
+    ];
+    for mode in Mode::ALL {
+        for requirement in &problem.stability.of(mode).list {
+            let kind = requirement.kind;
+            if shown.contains(&(mode, kind)) {
+                continue;
+            }
+            let (name, unit) = (mode.name(), kind.unit());
+            let header = match kind {
+                Kind::Hurwitz => format!("{name} η"),
+                Kind::Damping => format!("{name} ζ"),
+                Kind::DecayRate => format!("{name} σ [{unit}]"),
+                Kind::HalfTime => format!("{name} t½ [{unit}]"),
+            };
+            columns.push(column(header, move |p| p.mode(mode).worst(kind).value));
+        }
+    }
+    columns
+}
+
+/// The first line of a table: the problem's name and its unit system.
+fn title(problem: &Problem) -> String {
+    let units = problem.system.units;
+    format!(
+        "{} · units: {} ({}, {}, {}, s; airspeed {})\n",
+        problem.name,
+        units.name(),
+        units.length(),
+        units.force(),
+        units.mass(),
+        units.airspeed()
+    )
 }
 
 /// The front as a table (or the diagnosis, when infeasible), a line naming
-/// the problem above it and the solver summary below it; ends with a newline.
-pub fn front_table(problem: &Problem, solution: &Solution) -> String {
-    let mut out = format!("{} ({})\n", problem.name, problem.system.units.name());
+/// the problem above it and the solver summary below it; ends with a
+/// newline. A [`TableLength::Short`] table of a long front leaves out its
+/// middle points and says so.
+pub fn front_table(problem: &Problem, solution: &Solution, length: TableLength) -> String {
+    let mut out = title(problem);
     match &solution.status {
         Status::Optimal => {
-            out.push_str(&points_table(problem, &solution.points));
+            out.push_str(&points_table(problem, &solution.points, length));
             let unmet = unmet_requirements(problem, solution);
             for line in &unmet {
                 out.push_str(&format!("warning: {line}\n"));
@@ -138,12 +203,21 @@ pub fn unmet_requirements(problem: &Problem, solution: &Solution) -> Vec<String>
     unmet
 }
 
-fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
+fn points_table(problem: &Problem, points: &[FrontPoint], length: TableLength) -> String {
     let columns = columns(problem);
     let headers: Vec<String> = columns.iter().map(|c| c.header.clone()).collect();
+    let n = points.len();
+    let left_out = match length {
+        TableLength::Short if n > 2 * SHORT_TABLE_END_ROWS => {
+            SHORT_TABLE_END_ROWS..n - SHORT_TABLE_END_ROWS
+        }
+        _ => 0..0,
+    };
     let rows: Vec<(Vec<String>, String)> = points
         .iter()
-        .map(|point| {
+        .enumerate()
+        .filter(|(k, _)| !left_out.contains(k))
+        .map(|(_, point)| {
             let cells = columns
                 .iter()
                 .map(|column| table_number((column.value)(point)))
@@ -152,7 +226,22 @@ fn points_table(problem: &Problem, points: &[FrontPoint]) -> String {
             (cells, active.join(", "))
         })
         .collect();
-    aligned_table(&headers, &rows)
+    let table = aligned_table(&headers, &rows);
+    if left_out.is_empty() {
+        return table;
+    }
+    // The header, the first rows, a line for those left out, the last rows.
+    let mut lines: Vec<String> = table.lines().map(|line| format!("{line}\n")).collect();
+    lines.insert(
+        1 + SHORT_TABLE_END_ROWS,
+        format!(
+            "  … {} more points (points {}–{}); front.csv has every point, --table full prints them\n",
+            left_out.len(),
+            left_out.start + 1,
+            left_out.end
+        ),
+    );
+    lines.concat()
 }
 
 /// Numbers right-aligned under their headers, then an `active` column of
@@ -217,14 +306,17 @@ mod tests {
     fn table_has_units_in_the_header_and_one_line_per_point() {
         let problem = container();
         let solution = optimal(&problem);
-        let table = front_table(&problem, &solution);
+        let table = front_table(&problem, &solution, TableLength::Full);
         let lines: Vec<&str> = table.lines().collect();
         assert_eq!(
             lines[0],
-            "8x8x20 ft container, single-point suspension (imperial)"
+            "8x8x20 ft container, single-point suspension · units: imperial (ft, lbf, slug, s; \
+             airspeed kt)"
         );
         for header in [
             "W1 [lbf]",
+            "W1/W",
+            "U0 [kt]",
             "r [ft]",
             "ω1 [rad/s]",
             "tip [ft/s]",
@@ -253,6 +345,66 @@ mod tests {
     }
 
     #[test]
+    fn an_si_table_names_its_units_once() {
+        let problem = crate::fixtures::container_si();
+        let table = front_table(&problem, &optimal(&problem), TableLength::Full);
+        let first = table.lines().next().unwrap();
+        assert_eq!(first.matches("(SI)").count(), 1, "{first}");
+        assert!(first.ends_with("units: si (m, N, kg, s; airspeed m/s)"), "{first}");
+        assert!(!first.contains("(si)"), "{first}");
+    }
+
+    #[test]
+    fn a_long_front_is_cut_to_its_ends_unless_full() {
+        let problem = container();
+        let mut solution = optimal(&problem);
+        let template = solution.points[1].clone();
+        solution.points = (0..25)
+            .map(|k| {
+                let mut point = template.clone();
+                point.wheel_weight = 100.0 + k as f64;
+                point
+            })
+            .collect();
+        let short = front_table(&problem, &solution, TableLength::Short);
+        let rows = |table: &str| {
+            table
+                .lines()
+                .filter(|line| line.ends_with("lateral_margin, max_radius"))
+                .map(|line| line.split_whitespace().next().unwrap().to_owned())
+                .collect::<Vec<_>>()
+        };
+        let shown = rows(&short);
+        assert_eq!(shown.len(), 2 * SHORT_TABLE_END_ROWS, "{short}");
+        assert_eq!(shown[0], "100");
+        assert_eq!(shown[SHORT_TABLE_END_ROWS - 1], "109");
+        assert_eq!(shown[SHORT_TABLE_END_ROWS], "115");
+        assert_eq!(shown.last().unwrap(), "124");
+        assert!(short.contains("… 5 more points (points 11–15)"), "{short}");
+        let full = front_table(&problem, &solution, TableLength::Full);
+        assert_eq!(rows(&full).len(), 25);
+        assert!(!full.contains("more points"));
+        // A front that fits is never cut.
+        solution.points.truncate(2 * SHORT_TABLE_END_ROWS);
+        assert_eq!(
+            front_table(&problem, &solution, TableLength::Short),
+            front_table(&problem, &solution, TableLength::Full)
+        );
+    }
+
+    #[test]
+    fn a_required_kind_gets_its_column() {
+        let mut problem = container();
+        problem.stability.longitudinal =
+            optimizer::requirement::ModeRequirements::one(Kind::DecayRate, 1e-6);
+        let table = front_table(&problem, &optimal(&problem), TableLength::Full);
+        let header = table.lines().nth(1).unwrap();
+        assert!(header.contains("longitudinal σ [1/s]"), "{header}");
+        assert!(!front_table(&container(), &optimal(&container()), TableLength::Full)
+            .contains("σ ["));
+    }
+
+    #[test]
     fn table_numbers_keep_whole_digits() {
         assert_eq!(table_number(279_728.97), "279729");
         assert_eq!(table_number(-1234.5), "-1234");
@@ -264,7 +416,7 @@ mod tests {
     #[test]
     fn numbers_are_right_aligned_under_their_headers() {
         let problem = container();
-        let table = front_table(&problem, &optimal(&problem));
+        let table = front_table(&problem, &optimal(&problem), TableLength::Full);
         let lines: Vec<Vec<char>> = table.lines().map(|line| line.chars().collect()).collect();
         let header: String = lines[1].iter().collect();
         for name in ["W1 [lbf]", "E [ft·lbf]", "l [ft]"] {
@@ -296,7 +448,7 @@ mod tests {
                  worst case is NaN (required ≥ 0)",
             ]
         );
-        let table = front_table(&problem, &solution);
+        let table = front_table(&problem, &solution, TableLength::Full);
         for line in &unmet {
             assert!(table.contains(&format!("warning: {line}\n")), "{table}");
         }
@@ -315,9 +467,9 @@ mod tests {
             0.0,
             Vec::new(),
         )];
-        assert!(front_table(&problem, &solution).contains("No spin is needed"));
+        assert!(front_table(&problem, &solution, TableLength::Full).contains("No spin is needed"));
         solution.points[0].lateral.eta.value = f64::NEG_INFINITY;
-        let table = front_table(&problem, &solution);
+        let table = front_table(&problem, &solution, TableLength::Full);
         assert!(!table.contains("No spin is needed"), "{table}");
         assert!(table.contains("warning: point 1"), "{table}");
     }
@@ -325,7 +477,7 @@ mod tests {
     #[test]
     fn infeasible_table_gives_the_diagnosis() {
         let problem = container();
-        let table = front_table(&problem, &infeasible(lateral_diagnosis()));
+        let table = front_table(&problem, &infeasible(lateral_diagnosis()), TableLength::Full);
         assert!(table.contains("infeasible: no allowed wheel reaches a lateral Hurwitz margin"));
         assert!(
             table

@@ -502,7 +502,7 @@ pub(crate) fn infeasible_cables(
     let rows = |wheel: &Wheel| -> Vec<CurveRow> {
         deltas
             .iter()
-            .map(|&delta| CurveRow::compute(&problem.system, wheel, delta))
+            .map(|&delta| CurveRow::compute(&problem.system, wheel, delta, &[]))
             .collect()
     };
     let bare = rows(&Wheel::none());
