@@ -1,22 +1,29 @@
-//! `curves`: the shortest stable cable against D/W.
+//! `curves`: the shortest stable cable against D/W, and the shortest
+//! cable meeting each requirement of the file.
 
 use anyhow::Result;
-use model::Wheel;
+use model::{Mode, Wheel};
 use optimizer::problem::Problem;
+use optimizer::requirement::Requirement;
 use optimizer::shown::Shown;
-use report::curves::CurveRow;
+use report::curves::{CurveRow, requirements_of};
 
-use super::{Outcome, emit, load, optional_wheel, out_dir, points_in_range, say, write_outputs};
+use super::{Outcome, emit, load, optional_wheel, out_dir, points_in_range, write_outputs};
 use crate::cli::CurvesArgs;
 
 /// The most D/W points `--points` may ask for: each costs a scan of
 /// cable lengths for both modes and a CSV line; more is a typo.
 pub const MAX_CURVE_POINTS: usize = 10_000;
 
-fn curve_rows(problem: &Problem, wheel: &Wheel, deltas: &[f64]) -> Vec<CurveRow> {
+fn curve_rows(
+    problem: &Problem,
+    wheel: &Wheel,
+    deltas: &[f64],
+    requirements: &[(Mode, Requirement)],
+) -> Vec<CurveRow> {
     deltas
         .iter()
-        .map(|&delta| CurveRow::compute(&problem.system, wheel, delta))
+        .map(|&delta| CurveRow::compute(&problem.system, wheel, delta, requirements))
         .collect()
 }
 
@@ -42,8 +49,12 @@ pub fn run(args: CurvesArgs) -> Result<Outcome> {
             }
         })
         .collect();
-    let bare = curve_rows(&problem, &Wheel::none(), &deltas);
-    let with_wheel = wheel.map(|w| curve_rows(&problem, &w, &deltas));
+    let requirements = requirements_of(&problem);
+    // The box alone is drawn for comparison; its requirement columns are
+    // not needed when a wheel is given.
+    let bare_requirements = if wheel.is_some() { &[][..] } else { &requirements[..] };
+    let bare = curve_rows(&problem, &Wheel::none(), &deltas, bare_requirements);
+    let with_wheel = wheel.map(|w| curve_rows(&problem, &w, &deltas, &requirements));
     let label = wheel.map(|w| {
         format!(
             "wheel W1/W {}, r {} {}, {} rad/s",
@@ -54,17 +65,24 @@ pub fn run(args: CurvesArgs) -> Result<Outcome> {
         )
     });
     let shown = with_wheel.as_ref().unwrap_or(&bare);
-    let csv = report::curves::curves_csv(shown);
+    let csv = report::curves::curves_csv(&requirements, shown);
     let svg = report::curves::curves_svg(&problem, &bare, with_wheel.as_deref(), label.as_deref())?;
     // Standard output first: if it cannot be written, the run fails with
     // the earlier files untouched.
-    emit(&String::from_utf8_lossy(&csv))?;
+    if args.json {
+        emit(&String::from_utf8_lossy(&report::curves::curves_json(
+            &problem,
+            wheel.as_ref(),
+            &requirements,
+            shown,
+        )))?;
+    } else {
+        emit(&String::from_utf8_lossy(&csv))?;
+    }
     let dir = out_dir(&args.out, &args.problem);
-    for path in write_outputs(
+    write_outputs(
         &dir,
         vec![("curves.csv", csv), ("curves.svg", svg.into_bytes())],
-    )? {
-        say(&format!("wrote {}", path.display()));
-    }
+    )?;
     Ok(Outcome::Success)
 }

@@ -1,17 +1,11 @@
 //! What each command does: read, validate, call the library, report.
 
-/// Appends a formatted line to a `String`.
-macro_rules! push_line {
-    ($out:expr, $($arg:tt)*) => {{
-        use std::fmt::Write as _;
-        writeln!($out, $($arg)*).expect("writing to a String cannot fail");
-    }};
-}
-
 mod check;
 mod curves;
+mod front_file;
 mod modes;
 mod progress;
+mod select;
 mod simulate;
 mod solve;
 
@@ -23,7 +17,7 @@ use model::{ModelError, SpinAxis, Wheel};
 use optimizer::problem::Problem;
 use optimizer::shown::Shown;
 
-use crate::cli::{AxisArgs, Cli, Command, RequiredWheelArgs, WheelArgs};
+use crate::cli::{AxisArgs, Cli, Command, FlightArgs, WheelArgs};
 
 /// Writes a status line (`wrote …`, a note, an error) to standard error.
 /// Never fails and never panics: with stderr closed or full (`2>/dev/full`)
@@ -73,19 +67,35 @@ pub fn run(cli: Cli) -> Result<Outcome> {
     match cli.command {
         Command::Solve(args) => solve::run(args),
         Command::Check(args) => check::run(args),
+        Command::Select(args) => select::run(args),
         Command::Curves(args) => curves::run(args),
         Command::Modes(args) => modes::run(args),
         Command::Simulate(args) => simulate::run(args),
     }
 }
 
+/// Whether the problem "file" is standard input (`-`).
+pub(crate) fn is_stdin(path: &Path) -> bool {
+    path.as_os_str() == "-"
+}
+
+/// Reads and validates the problem, from standard input when `path` is
+/// `-` (with the same size limit as a file).
 pub(crate) fn load(path: &Path) -> Result<Problem> {
+    if is_stdin(path) {
+        return Problem::from_reader(std::io::stdin().lock(), Path::new("standard input"))
+            .context("the problem on standard input is not valid");
+    }
     Problem::from_file(path).with_context(|| format!("{} is not a valid problem", path.display()))
 }
 
-/// `out/<problem file stem>` unless `--out` says otherwise.
+/// `out/<problem file stem>` (`out/stdin` for standard input) unless
+/// `--out` says otherwise.
 pub(crate) fn out_dir(out: &Option<PathBuf>, problem: &Path) -> PathBuf {
     out.clone().unwrap_or_else(|| {
+        if is_stdin(problem) {
+            return Path::new("out").join("stdin");
+        }
         let stem = problem.file_stem().map(|stem| stem.to_string_lossy());
         Path::new("out").join(folder_name(stem.as_deref().unwrap_or("")))
     })
@@ -115,34 +125,32 @@ pub(crate) fn folder_name(stem: &str) -> String {
     }
 }
 
-/// Replaces the rendered files in `dir` together (see `report::commit`)
-/// and returns their paths; notes about leftovers go to standard error.
+/// Replaces the rendered files in `dir` together (see `report::commit`),
+/// then says `wrote …` for each on standard error; notes about leftovers
+/// go there too.
 pub(crate) fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<Vec<PathBuf>> {
     let committed = report::replace_files(dir, &files)?;
     for note in &committed.notes {
         say(&format!("note: {note}"));
     }
+    for path in &committed.paths {
+        say(&format!("wrote {}", path.display()));
+    }
     Ok(committed.paths)
 }
 
-/// `--points N` checked against `[lo, hi]`, naming the limit.
-pub(crate) fn points_in_range(points: usize, lo: usize, hi: usize) -> Result<usize> {
-    if (lo..=hi).contains(&points) {
-        Ok(points)
-    } else {
-        bail!("--points: {points} is out of range; expected an integer in [{lo}, {hi}]")
+/// An integer flag checked against `[lo, hi]`, naming the flag and the
+/// range (a negative value parses, to be refused here).
+pub(crate) fn count_in_range(flag: &str, value: i64, lo: usize, hi: usize) -> Result<usize> {
+    match usize::try_from(value) {
+        Ok(count) if (lo..=hi).contains(&count) => Ok(count),
+        _ => bail!("{flag}: {value} is out of range; expected an integer in [{lo}, {hi}]"),
     }
 }
 
-/// A wheel from the command line spinning about the pitch axis, checked
-/// against the problem's box.
-pub(crate) fn wheel_from(
-    problem: &Problem,
-    fraction: f64,
-    radius: f64,
-    spin: f64,
-) -> Result<Wheel> {
-    wheel_about(problem, fraction, radius, spin, &SpinAxis::Pitch)
+/// `--points N` checked against `[lo, hi]`, naming the limit.
+pub(crate) fn points_in_range(points: i64, lo: usize, hi: usize) -> Result<usize> {
+    count_in_range("--points", points, lo, hi)
 }
 
 /// A wheel from the command line spinning about `axis`, checked against the
@@ -157,7 +165,7 @@ fn wheel_about(
     let unit = problem.system.units.length();
     if !(fraction.is_finite() && (0.0..1.0).contains(&fraction)) {
         bail!(
-            "--fraction: {} is out of range; expected a weight fraction W1/W in [0, 1)",
+            "--wheel-fraction: {} is out of range; expected a wheel fraction W1/W in [0, 1)",
             Shown(fraction)
         );
     }
@@ -199,14 +207,32 @@ fn wheel_about(
     })
 }
 
-/// `--drag-to-weight` and `--cable`, checked.
-pub(crate) fn flight_condition(problem: &Problem, delta: f64, cable: f64) -> Result<(f64, f64)> {
-    if !(delta.is_finite() && delta > 0.0) {
-        bail!(
-            "--drag-to-weight: {} is out of range; expected D/W > 0",
-            Shown(delta)
-        );
-    }
+/// `--drag-to-weight` (or `--airspeed`, as its D/W) and `--cable`, checked.
+pub(crate) fn flight_condition(problem: &Problem, args: &FlightArgs) -> Result<(f64, f64)> {
+    let delta = match (args.drag_to_weight, args.airspeed) {
+        (Some(delta), _) => {
+            if !(delta.is_finite() && delta > 0.0) {
+                bail!(
+                    "--drag-to-weight: {} is out of range; expected D/W > 0",
+                    Shown(delta)
+                );
+            }
+            delta
+        }
+        (None, Some(speed)) => {
+            let delta = problem.system.drag_to_weight_at(speed);
+            if !(speed.is_finite() && speed > 0.0 && delta > 0.0 && delta.is_finite()) {
+                bail!(
+                    "--airspeed: {} is out of range; expected an airspeed > 0 {}",
+                    Shown(speed),
+                    problem.system.units.airspeed()
+                );
+            }
+            delta
+        }
+        (None, None) => unreachable!("clap requires --drag-to-weight or --airspeed"),
+    };
+    let cable = args.cable;
     let unit = problem.system.units.length();
     if !(cable.is_finite() && cable > 0.0) {
         bail!(
@@ -227,7 +253,7 @@ pub(crate) fn optional_wheel_about(
     args: &WheelArgs,
     axis: &SpinAxis,
 ) -> Result<Option<Wheel>> {
-    match (args.fraction, args.radius, args.spin) {
+    match (args.wheel_fraction, args.radius, args.spin) {
         (Some(w), Some(r), Some(s)) => wheel_about(problem, w, r, s, axis).map(Some),
         _ => Ok(None),
     }
@@ -260,10 +286,6 @@ pub(crate) fn spin_axis(args: &AxisArgs) -> Result<Option<SpinAxis>> {
         }
         other => anyhow::anyhow!(other),
     })
-}
-
-pub(crate) fn required_wheel(problem: &Problem, args: &RequiredWheelArgs) -> Result<Wheel> {
-    wheel_from(problem, args.fraction, args.radius, args.spin)
 }
 
 #[cfg(test)]

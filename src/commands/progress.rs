@@ -18,11 +18,15 @@ impl Progress {
     pub fn new(quiet: bool) -> Self {
         let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
         bar.set_style(
-            ProgressStyle::with_template("{spinner} {msg} [{bar:30}] {pos}/{len} ({elapsed})")
-                .expect("static template")
-                .progress_chars("=> "),
+            ProgressStyle::with_template(
+                "{spinner} {msg}: {pos}/{len} steps [{bar:30}] {elapsed} elapsed, about {eta} left",
+            )
+            .expect("static template")
+            .progress_chars("=> "),
         );
-        bar.set_message("solving");
+        // The solver counts two steps per front point: its design, then
+        // its certificate (the proofs over the envelope).
+        bar.set_message("solving (2 steps per front point: its design, then its proof)");
         Progress {
             bar,
             started: Instant::now(),

@@ -13,7 +13,7 @@ const MAX_DURATION: f64 = 86_400.0;
 pub fn run(args: SimulateArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
-    let (delta, cable) = flight_condition(&problem, args.drag_to_weight, args.cable)?;
+    let (delta, cable) = flight_condition(&problem, &args.flight)?;
     if let Some(duration) = args.duration
         && !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION)
     {
@@ -30,13 +30,12 @@ pub fn run(args: SimulateArgs) -> Result<Outcome> {
     let csv = simulate_csv(&simulation);
     let svg = simulate_svg(&simulation, &problem.name, report::simulate::FIGURE_SIZE)?;
     let dir = out_dir(&args.out, &args.problem);
-    let mut text = simulate_summary(&simulation);
-    for path in write_outputs(
+    // Standard output first: if it cannot be written, the run fails with
+    // the earlier files untouched.
+    emit(&simulate_summary(&simulation))?;
+    write_outputs(
         &dir,
         vec![("simulate.csv", csv), ("simulate.svg", svg.into_bytes())],
-    )? {
-        push_line!(text, "wrote {}", path.display());
-    }
-    emit(&text)?;
+    )?;
     Ok(Outcome::Success)
 }

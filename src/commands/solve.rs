@@ -11,8 +11,8 @@ use optimizer::{SolveSettings, Status};
 use report::RunId;
 
 use super::progress::Progress;
-use super::{Outcome, emit, load, out_dir, points_in_range, say, write_outputs};
-use crate::cli::SolveArgs;
+use super::{Outcome, count_in_range, emit, load, out_dir, points_in_range, say, write_outputs};
+use crate::cli::{SolveArgs, TableArg};
 
 /// Worker threads allowed per available core: more only adds start-up
 /// time and contention (2000 threads took 20 s to start).
@@ -31,14 +31,14 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
     }
     if let Some(threads) = args.threads {
         let most = max_threads();
-        if !(1..=most).contains(&threads) {
+        let Ok(threads) = count_in_range("--threads", threads, 1, most) else {
             let cores = most / THREADS_PER_CORE;
             bail!(
                 "--threads: {threads} is out of range; expected an integer in [1, {most}] \
                  ({THREADS_PER_CORE} × the {cores} available {})",
                 if cores == 1 { "core" } else { "cores" }
             );
-        }
+        };
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build_global()
@@ -80,7 +80,11 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
         Status::Optimal => {
             let unmet = report::unmet_requirements(&problem, &solution);
             if !args.quiet {
-                emit(&report::table::front_table(&problem, &solution))?;
+                let length = match args.table {
+                    TableArg::Short => report::table::TableLength::Short,
+                    TableArg::Full => report::table::TableLength::Full,
+                };
+                emit(&report::table::front_table(&problem, &solution, length))?;
             } else {
                 for line in &unmet {
                     say(&format!("warning: {line}"));
@@ -98,12 +102,7 @@ pub fn run(args: SolveArgs) -> Result<Outcome> {
             Outcome::Negative
         }
     };
-    let written = write_outputs(&dir, files)?;
-    if !args.quiet {
-        for path in &written {
-            say(&format!("wrote {}", path.display()));
-        }
-    }
+    write_outputs(&dir, files)?;
     Ok(outcome)
 }
 

@@ -92,17 +92,16 @@ fn energy_at(problem: &Problem, fraction: f64) -> Result<Option<f64>, SolveError
     Ok(design_at_weight(problem, &settings, fraction)?.map(|point| point.spin_energy))
 }
 
-/// `dE/dW1` at `point` of `problem`'s front, in energy per unit weight,
-/// by solving at `W1 (1 ± h)`.
+/// `dE/dW1` at the front's design of wheel fraction `fraction` and
+/// energy `energy`, in energy per unit weight, by solving at `W1 (1 ± h)`.
 pub fn energy_slope(
     problem: &Problem,
-    point: &FrontPoint,
+    fraction: f64,
+    energy: f64,
 ) -> Result<Option<Derivative>, SolveError> {
-    let w = point.wheel.fraction;
+    let w = fraction;
     let weight = problem.system.load.weight;
-    let slope = derivative(w, w * RELATIVE_STEP, point.spin_energy, &|w| {
-        energy_at(problem, w)
-    })?;
+    let slope = derivative(w, w * RELATIVE_STEP, energy, &|w| energy_at(problem, w))?;
     // Per unit of wheel weight W1 = w W, not of fraction.
     Ok(slope.map(|d| Derivative {
         value: d.value / weight,
@@ -118,7 +117,16 @@ pub fn energy_slope(
 /// the active constraints change between neighbours it blends the two
 /// sides, which [`energy_slope`] does not.
 pub fn front_slopes(points: &[FrontPoint]) -> Vec<Option<f64>> {
-    let at = |k: usize| (points[k].wheel_weight, points[k].spin_energy);
+    let pairs: Vec<(f64, f64)> = points
+        .iter()
+        .map(|p| (p.wheel_weight, p.spin_energy))
+        .collect();
+    front_slopes_of(&pairs)
+}
+
+/// [`front_slopes`] of `(W1, E)` pairs, lightest first.
+pub fn front_slopes_of(points: &[(f64, f64)]) -> Vec<Option<f64>> {
+    let at = |k: usize| points[k];
     let n = points.len();
     (0..n)
         .map(|k| {
