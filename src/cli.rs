@@ -145,10 +145,10 @@ pub struct SolveArgs {
     pub out: Option<PathBuf>,
     /// Pareto points to report, overriding the file's front.points (2–10000).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
-    pub points: Option<i64>,
+    pub points: Option<i128>,
     /// Worker threads, at most 4 × the available cores [default: all cores].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
-    pub threads: Option<i64>,
+    pub threads: Option<i128>,
     /// No progress bar and no table; errors, warnings, the diagnosis and
     /// the `wrote …` lines still print.
     #[arg(long)]
@@ -174,7 +174,7 @@ pub struct CheckArgs {
     /// Which point of --from, counted from 1 in front.json's order
     /// (lightest first).
     #[arg(long, value_name = "N", requires = "from", allow_negative_numbers = true)]
-    pub point: Option<i64>,
+    pub point: Option<i128>,
     /// Print JSON: { "wheel": {…}, "lateral": {…}, "longitudinal": {…}, "limits": […], "pass": … }.
     #[arg(long)]
     pub json: bool,
@@ -222,7 +222,7 @@ pub struct CurvesArgs {
     pub wheel: WheelArgs,
     /// Drag-to-weight ratios, evenly spaced over the file's envelope.drag_to_weight (2–10000).
     #[arg(long, value_name = "N", default_value_t = 15, allow_negative_numbers = true)]
-    pub points: i64,
+    pub points: i128,
     /// Folder for curves.csv and curves.svg [default: out/<problem file stem>].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,

@@ -184,7 +184,7 @@ fn messages_write_huge_and_tiny_numbers_with_an_exponent() {
                 "--spin",
                 "1",
             ],
-            "--fraction: 1e300 is out of range",
+            "--wheel-fraction: 1e300 is out of range",
         ),
         (
             vec![

@@ -425,7 +425,8 @@ fn bad_input_exits_2_names_the_key_and_writes_nothing() {
         "60",
     ]);
     assert_eq!(flag.status.code(), Some(2));
-    assert!(stderr(&flag).contains("--fraction"));
+    // The old spelling is an alias; the message names the flag's name.
+    assert!(stderr(&flag).contains("--wheel-fraction: 1.5 is out of range"));
 }
 
 /// Worst lateral η of a design on a dense envelope grid, from the quartic.

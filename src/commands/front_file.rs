@@ -128,7 +128,7 @@ fn design(problem: &Problem, point: &Value) -> Result<FrontDesign> {
 }
 
 /// `--point N` of a front of `count` points, as an index from 0.
-pub fn point_index(point: i64, count: usize) -> Result<usize> {
+pub fn point_index(point: i128, count: usize) -> Result<usize> {
     match usize::try_from(point) {
         Ok(n) if (1..=count).contains(&n) => Ok(n - 1),
         _ => bail!("--point: {point} is out of range; expected an integer in [1, {count}] (the front's points, counted from 1)"),

@@ -141,7 +141,7 @@ pub(crate) fn write_outputs(dir: &Path, files: Vec<(&str, Vec<u8>)>) -> Result<V
 
 /// An integer flag checked against `[lo, hi]`, naming the flag and the
 /// range (a negative value parses, to be refused here).
-pub(crate) fn count_in_range(flag: &str, value: i64, lo: usize, hi: usize) -> Result<usize> {
+pub(crate) fn count_in_range(flag: &str, value: i128, lo: usize, hi: usize) -> Result<usize> {
     match usize::try_from(value) {
         Ok(count) if (lo..=hi).contains(&count) => Ok(count),
         _ => bail!("{flag}: {value} is out of range; expected an integer in [{lo}, {hi}]"),
@@ -149,7 +149,7 @@ pub(crate) fn count_in_range(flag: &str, value: i64, lo: usize, hi: usize) -> Re
 }
 
 /// `--points N` checked against `[lo, hi]`, naming the limit.
-pub(crate) fn points_in_range(points: i64, lo: usize, hi: usize) -> Result<usize> {
+pub(crate) fn points_in_range(points: i128, lo: usize, hi: usize) -> Result<usize> {
     count_in_range("--points", points, lo, hi)
 }
 

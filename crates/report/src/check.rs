@@ -239,11 +239,18 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
             out += &format!("{mode:<13} {required}: {verdict}\n");
         }
         out += &format!(
-            "{mode:<13} worst (sampled): η {} {}; ζ {} {}; σ {} (t½ {}) {}\n",
+            "{mode:<13} worst (sampled): η {} {}\n",
             number(report.eta.value),
-            at(&report.eta),
+            at(&report.eta)
+        );
+        let indent = " ".repeat(13 + " worst (sampled):".len());
+        out += &format!(
+            "{indent} ζ {} {}\n",
             number(report.damping.value),
-            at(&report.damping),
+            at(&report.damping)
+        );
+        out += &format!(
+            "{indent} σ {} (t½ {}) {}\n",
             with_unit(report.decay_rate.value, Kind::DecayRate.unit()),
             with_unit(report.half_time().value, Kind::HalfTime.unit()),
             at(&report.decay_rate),
