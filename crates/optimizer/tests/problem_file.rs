@@ -283,7 +283,8 @@ fn unknown_nested_key() {
     let text = edited("radius = [", "radious = [");
     assert_message(
         &text,
-        "wheel.radious: unknown key; expected one of shape, radius, weight_fraction, max_tip_speed",
+        "wheel.radious: unknown key; expected one of shape, radius, weight_fraction, wheel_fraction, \
+         max_tip_speed",
     );
 }
 
@@ -917,4 +918,88 @@ fn drive_values_out_of_range_name_their_key() {
         &drive("max_spin_up_time = 600.0", "max_spin_up_time = inf"),
         "drive.max_spin_up_time: expected a finite number, found inf",
     );
+}
+
+/// D/W at airspeed `knots` for the imperial example, from the definition
+/// of drag, D = ½ρU²·S·CD, with 1 kt = 6076.115… ft/h.
+fn drag_to_weight_at_knots(knots: f64) -> f64 {
+    let u = knots * 6_076.115_485_564_304 / 3600.0;
+    0.5 * 0.002377 * u * u * 64.0 * 0.8 / 10_000.0
+}
+
+#[test]
+fn an_airspeed_range_is_read_as_its_drag_to_weight_range() {
+    let problem = parsed(&edited(
+        "drag_to_weight = [0.03, 0.10]",
+        "airspeed = [40, 75]",
+    ));
+    assert_eq!(problem.airspeed, Some(Range { lo: 40.0, hi: 75.0 }));
+    let d = problem.envelope.drag_to_weight;
+    assert_relatively_close(d.lo, drag_to_weight_at_knots(40.0), "low end");
+    assert_relatively_close(d.hi, drag_to_weight_at_knots(75.0), "high end");
+    assert!((d.lo - drag_to_weight_at_knots(40.0)).abs() <= 1e-15);
+    assert_eq!(parsed(IMPERIAL).airspeed, None);
+    // SI airspeeds are in m/s.
+    let si = parsed(&edit(SI, "drag_to_weight = [0.03, 0.10]", "airspeed = [20, 40]"));
+    let u: f64 = 20.0;
+    let expected = 0.5 * 1.225 * u * u * 5.94579 * 0.8 / 44_482.2;
+    assert_relatively_close(si.envelope.drag_to_weight.lo, expected, "SI low end");
+}
+
+#[test]
+fn exactly_one_of_drag_to_weight_and_airspeed_is_given() {
+    assert_field_error(
+        &edited(
+            "drag_to_weight = [0.03, 0.10]",
+            "drag_to_weight = [0.03, 0.10]\nairspeed = [40, 75]",
+        ),
+        "envelope.drag_to_weight",
+        "give either envelope.drag_to_weight (D/W) or envelope.airspeed, not both",
+    );
+    assert_field_error(
+        &without_line("drag_to_weight"),
+        "envelope.drag_to_weight",
+        "missing; give envelope.drag_to_weight = [low, high] (D/W) or envelope.airspeed = \
+         [low, high] (kt)",
+    );
+    assert_field_error(
+        &edited("drag_to_weight = [0.03, 0.10]", "airspeed = [40, 2000]"),
+        "envelope.airspeed",
+        "expected 0 < D/W <= 10, that is airspeeds up to",
+    );
+    assert_field_error(
+        &edited("drag_to_weight = [0.03, 0.10]", "airspeed = [-40, 75]"),
+        "envelope.airspeed",
+        "low end -40 is out of range",
+    );
+}
+
+#[test]
+fn wheel_fraction_is_another_spelling_of_weight_fraction() {
+    let problem = parsed(&edited("weight_fraction = [", "wheel_fraction = ["));
+    assert_eq!(problem.wheel, parsed(IMPERIAL).wheel);
+    assert_field_error(
+        &edited(
+            "weight_fraction = [0.002, 0.2]",
+            "weight_fraction = [0.002, 0.2]\nwheel_fraction = [0.002, 0.2]",
+        ),
+        "wheel.wheel_fraction",
+        "another spelling of wheel.weight_fraction; give one",
+    );
+    assert_field_error(&without_line("weight_fraction"), "wheel.weight_fraction", "missing");
+}
+
+#[test]
+fn the_problem_records_the_sha256_of_its_text() {
+    // SHA-256 of "abc", FIPS 180-2 appendix B.1.
+    assert_eq!(
+        slungwheel_optimizer::problem::sha256_hex(b"abc"),
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+    );
+    let problem = parsed(IMPERIAL);
+    assert_eq!(
+        problem.sha256,
+        slungwheel_optimizer::problem::sha256_hex(IMPERIAL.as_bytes())
+    );
+    assert_ne!(problem.sha256, parsed(&format!("# x\n{IMPERIAL}")).sha256);
 }
