@@ -5,6 +5,13 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+/// The bar: what is counted, how far, how long so far and how long to go.
+const TEMPLATE: &str =
+    "{spinner} {msg}: {pos}/{len} steps [{bar:30}] {elapsed} elapsed, about {eta} left";
+/// The solver counts two steps per front point: its design, then its
+/// certificate (the proofs over the envelope).
+const MESSAGE: &str = "solving (2 steps per front point: its design, then its proof)";
+
 /// A progress bar on stderr that appears only once a run has lasted about
 /// a second, and never with `--quiet` or when stderr is not a terminal.
 pub struct Progress {
@@ -18,15 +25,11 @@ impl Progress {
     pub fn new(quiet: bool) -> Self {
         let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
         bar.set_style(
-            ProgressStyle::with_template(
-                "{spinner} {msg}: {pos}/{len} steps [{bar:30}] {elapsed} elapsed, about {eta} left",
-            )
-            .expect("static template")
-            .progress_chars("=> "),
+            ProgressStyle::with_template(TEMPLATE)
+                .expect("static template")
+                .progress_chars("=> "),
         );
-        // The solver counts two steps per front point: its design, then
-        // its certificate (the proofs over the envelope).
-        bar.set_message("solving (2 steps per front point: its design, then its proof)");
+        bar.set_message(MESSAGE);
         Progress {
             bar,
             started: Instant::now(),
@@ -50,5 +53,18 @@ impl Progress {
 
     pub fn finish(&self) {
         self.bar.finish_and_clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bar_says_what_it_counts_and_how_long_is_left() {
+        assert!(TEMPLATE.contains("{pos}/{len} steps") && TEMPLATE.contains("{eta} left"));
+        assert!(MESSAGE.contains("2 steps per front point"));
+        // The template is one indicatif accepts.
+        assert!(ProgressStyle::with_template(TEMPLATE).is_ok());
     }
 }
