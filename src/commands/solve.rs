@@ -129,7 +129,7 @@ fn drive(
             "front.json",
             report::drive::drive_json(problem, &solution, &run),
         ),
-        ("front.csv", report::drive::drive_csv(&solution, &run)),
+        ("front.csv", report::drive::drive_csv(problem, &solution, &run)),
         (
             "front.svg",
             report::drive::drive_svg(problem, &solution, &run)?.into_bytes(),
@@ -140,12 +140,7 @@ fn drive(
     if !quiet || !optimal {
         emit(&report::drive::drive_table(problem, &solution))?;
     }
-    let written = write_outputs(dir, files)?;
-    if !quiet {
-        for path in &written {
-            say(&format!("wrote {}", path.display()));
-        }
-    }
+    write_outputs(dir, files)?;
     Ok(if optimal {
         Outcome::Success
     } else {

@@ -314,8 +314,8 @@ pub fn drive_json(problem: &Problem, solution: &DriveSolution, run_id: &RunId) -
 
 /// `front.csv` of a drive sizing, of the run `run_id`: the rim's columns,
 /// then [`DRIVE_CSV_COLUMNS`], then `run_id` last as in every front.
-pub fn drive_csv(solution: &DriveSolution, run_id: &RunId) -> Vec<u8> {
-    let rim = front_csv_of_run(&rim_solution(solution), run_id);
+pub fn drive_csv(problem: &Problem, solution: &DriveSolution, run_id: &RunId) -> Vec<u8> {
+    let rim = front_csv_of_run(problem, &rim_solution(solution), run_id);
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .from_reader(rim.as_slice());
@@ -628,7 +628,7 @@ mod tests {
     fn csv_appends_the_drive_columns_to_every_row() {
         let problem = problem();
         let solution = optimal(&problem);
-        let csv = String::from_utf8(drive_csv(&solution, &RunId::new())).unwrap();
+        let csv = String::from_utf8(drive_csv(&problem, &solution, &RunId::new())).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3);
         assert!(lines[0].starts_with("wheel_weight,"));
