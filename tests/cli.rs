@@ -181,7 +181,7 @@ fn solve_prints_a_table_with_units_unless_quiet() {
     assert!(stdout(&quiet).trim().is_empty());
 }
 
-/// DESIGN §2's longitudinal closed form, the test's own oracle.
+/// The longitudinal closed form, the test's own oracle.
 fn longitudinal_floor(problem: &Problem, wheel: &Wheel, delta: f64) -> f64 {
     let a = &problem.system.aero;
     let mass = problem.system.mass(wheel);
@@ -461,7 +461,7 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         radius: 3.0,
         spin,
     };
-    // The oracle: η rises with spin, peaks and falls (DESIGN §2).
+    // The oracle: η rises with spin, peaks and falls (docs/physics.md).
     assert!(worst_lateral(&problem, &design(100.0)) >= 0.01);
     assert!(worst_lateral(&problem, &design(400.0)) < 0.01);
     assert!(worst_lateral(&problem, &design(10.0)) < 0.01);

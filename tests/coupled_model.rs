@@ -320,8 +320,8 @@ fn any_coupled_case() -> impl Strategy<Value = (CoupledMass, FlightCondition, f6
         (0.5..3.5f64).prop_map(|e| 10f64.powf(e)),
     )
         .prop_map(
-            |(seed_box, shape, fraction, radius, spin, direction, delta, l)| {
-                let system = if seed_box {
+            |(paper_box, shape, fraction, radius, spin, direction, delta, l)| {
+                let system = if paper_box {
                     SlungLoad::container_8x8x20()
                 } else {
                     si_box()

@@ -1,7 +1,7 @@
 //! The numerical critical cable length (`optimizer::cable`: a scan of the
-//! Eq. (5) margin and Brent) against DESIGN §2's closed forms and the
-//! seed's printed Eqs. (6) and (7). Every closed form is written out here
-//! from the formulas, with its own inertias from DESIGN §1, so that nothing
+//! Eq. (5) margin and Brent) against The closed forms and the
+//! paper's printed Eqs. (6) and (7). Every closed form is written out here
+//! from the formulas, with its own inertias from docs/physics.md, so that nothing
 //! of the code under test but the numerical search is trusted.
 
 use model::{Aero, Load, Mode, SlungLoad, Units, Wheel, WheelShape, lateral_quartic};
@@ -20,12 +20,12 @@ const STABLE: Requirement = Requirement {
 /// 7e-12 (longitudinal, D/W 0.005), so 1e-9 leaves a factor of 100.
 const RELATIVE: f64 = 1e-9;
 
-/// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container.
+/// The shipped example: the paper's 8×8×20 ft, 10 000 lbf container.
 fn formats_example() -> SlungLoad {
     SlungLoad::container_8x8x20()
 }
 
-/// The FORMATS example in SI units (m, N, kg/m³).
+/// The shipped example in SI units (m, N, kg/m³).
 fn formats_example_si() -> SlungLoad {
     const FOOT: f64 = 0.3048;
     const POUND_FORCE: f64 = 4.448_221_615_260_5;
@@ -131,7 +131,7 @@ fn wheels(system: &SlungLoad) -> Vec<Wheel> {
 /// D/W from 0.005 to 0.5.
 const DRAG_TO_WEIGHT: [f64; 8] = [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5];
 
-/// Box-plus-wheel inertias, DESIGN §1, written out here.
+/// Box-plus-wheel inertias, docs/physics.md, written out here.
 struct Inertias {
     /// `m = W/g`.
     m: f64,
@@ -182,7 +182,7 @@ fn inertias(system: &SlungLoad, wheel: &Wheel) -> Inertias {
     }
 }
 
-/// DESIGN §2, longitudinal, valid when `CLα > 0` and `Cmα < 0`: stable iff
+/// docs/physics.md, longitudinal, valid when `CLα > 0` and `Cmα < 0`: stable iff
 /// `l > (B'/m) sqrt(1+δ²) [(CLα+CD) δ² + 2CD] / (−c̄ Cmα δ (δ²+2))`.
 fn longitudinal_closed_form(system: &SlungLoad, wheel: &Wheel, delta: f64) -> f64 {
     let i = inertias(system, wheel);
@@ -193,7 +193,7 @@ fn longitudinal_closed_form(system: &SlungLoad, wheel: &Wheel, delta: f64) -> f6
         / (-a.reference_length * a.cm_alpha * delta * (delta * delta + 2.0))
 }
 
-/// DESIGN §2, lateral: the length where `Δ3` changes sign,
+/// docs/physics.md, lateral: the length where `Δ3` changes sign,
 /// `sqrt(1+δ²) (−CYβ) (C'/m) / (b Cnβ δ − CYβ H²/(A' W))`; a lower bound
 /// when `−CYβ > CD`, an upper one when `−CYβ < CD` (both with `Cnβ > 0`).
 fn lateral_closed_form(system: &SlungLoad, wheel: &Wheel, delta: f64) -> f64 {
@@ -204,12 +204,12 @@ fn lateral_closed_form(system: &SlungLoad, wheel: &Wheel, delta: f64) -> f64 {
             - a.cy_beta * i.momentum * i.momentum / (i.roll * system.load.weight))
 }
 
-/// Radians per degree as the seed rounds it.
+/// Radians per degree as the paper rounds it.
 const SEED_DEGREE: f64 = 57.3;
 
 /// Seed Eq. (6) as printed, for the 8×20 ft container: slopes per degree,
 /// no `sqrt(1+δ²)`.
-fn seed_eq6(aero: &Aero, delta: f64) -> f64 {
+fn paper_eq6(aero: &Aero, delta: f64) -> f64 {
     let cl_alpha = aero.cl_alpha / SEED_DEGREE;
     let cm_alpha = aero.cm_alpha / SEED_DEGREE;
     let d2 = delta * delta;
@@ -221,7 +221,7 @@ fn seed_eq6(aero: &Aero, delta: f64) -> f64 {
 /// weight fraction `w`, radius `r` (ft) and spin `ω1` (rad/s), its
 /// numerator read as `−CYβ [(D/W)² + 1]^½ {…}`. Only the ratio of CYβ to
 /// Cnβ enters, so their angle unit does not matter.
-fn seed_eq7(aero: &Aero, delta: f64, w: f64, r: f64, spin: f64) -> f64 {
+fn paper_eq7(aero: &Aero, delta: f64, w: f64, r: f64, spin: f64) -> f64 {
     let r2 = r * r;
     let (cy, cn) = (aero.cy_beta, aero.cn_beta);
     -cy * (delta * delta + 1.0).sqrt() * (38.67 * (1.0 - w) + r2 / 4.0 * w)
@@ -365,11 +365,11 @@ fn critical_lengths_do_not_depend_on_the_unit_system() {
 
 /// Seed Eq. (6), printed with slopes per degree (57.3 per radian) and with
 /// `sqrt(1+δ²)` dropped: the numerical length over Eq. (6) is
-/// `sqrt(1+δ²)` to the 1e-3 of the seed's four printed digits (see
-/// `seed_eq6_constants` in seed_equations.rs: 110.9 is 0.11 % high, but
+/// `sqrt(1+δ²)` to the 1e-3 of the paper's four printed digits (see
+/// `paper_eq6_constants` in paper_equations.rs: 110.9 is 0.11 % high, but
 /// the lift term it multiplies is a small part of the numerator).
 #[test]
-fn seed_eq6_is_the_longitudinal_length_without_the_secant() {
+fn paper_eq6_is_the_longitudinal_length_without_the_secant() {
     let base = formats_example();
     let aeros = [
         base.aero,
@@ -392,7 +392,7 @@ fn seed_eq6_is_the_longitudinal_length_without_the_secant() {
             let numeric =
                 stable_cable_lengths(&system, &Wheel::none(), Mode::Longitudinal, delta, &STABLE)
                     .shortest();
-            let ratio = numeric / seed_eq6(&aero, delta);
+            let ratio = numeric / paper_eq6(&aero, delta);
             assert_relative(
                 ratio,
                 (1.0 + delta * delta).sqrt(),
@@ -407,7 +407,7 @@ fn seed_eq6_is_the_longitudinal_length_without_the_secant() {
 /// wheel: the numerical lateral length agrees to 2e-3 (1372 is 0.06 % below
 /// 4g·A/m, 32.2 is 0.08 % above g, 38.67 is rounded).
 #[test]
-fn seed_eq7_is_the_lateral_length() {
+fn paper_eq7_is_the_lateral_length() {
     let system = formats_example();
     let mut compared = 0;
     for delta in [0.01, 0.02, 0.035, 0.05, 0.075, 0.1] {
@@ -423,8 +423,8 @@ fn seed_eq7_is_the_lateral_length() {
                     let numeric =
                         stable_cable_lengths(&system, &wheel, Mode::Lateral, delta, &STABLE)
                             .shortest();
-                    let seed = seed_eq7(&system.aero, delta, w, r, spin);
-                    assert_relative(numeric, seed, 2e-3, &format!("{wheel:?}, D/W {delta}"));
+                    let printed = paper_eq7(&system.aero, delta, w, r, spin);
+                    assert_relative(numeric, printed, 2e-3, &format!("{wheel:?}, D/W {delta}"));
                     compared += 1;
                 }
             }
@@ -433,7 +433,7 @@ fn seed_eq7_is_the_lateral_length() {
     assert_eq!(compared, 6 * 5 * 4 * 5);
 }
 
-/// The hand-worked numbers for the FORMATS example, asserted through the
+/// The hand-worked numbers for the shipped example, asserted through the
 /// closed forms; the rounded values only bound them to ±1 ft.
 #[test]
 fn hand_checks_of_the_formats_example() {
@@ -505,7 +505,7 @@ fn no_stable_cable_when_a_coefficient_is_negative() {
 
 // Lateral with −CYβ < CD (side force weaker than drag), Cnβ > 0.
 //
-// DESIGN §2: Δ3/C' = Nv (y U0 − D) [m (Nv D + H² y/A') − y K C'], with
+// docs/physics.md: Δ3/C' = Nv (y U0 − D) [m (Nv D + H² y/A') − y K C'], with
 // y = −Yv = −qS CYβ/U0 > 0 and K = W sqrt(1+δ²)/l (= D/a = X0-term of a2
 // and a4: D/(l sin γ) with sin γ = δ/sqrt(1+δ²)).
 //

@@ -3,9 +3,9 @@
 //! requirement of exactly 0, and a box that needs no wheel at all.
 //!
 //! Every verdict is derived here, independently of the solver: from the
-//! closed forms of DESIGN §2 (written out below) or by brute force over a
-//! grid of wheels, with the seed's Eq. (5) evaluated on the model's
-//! quartics (which `seed_equations.rs` proves against the seed's matrices).
+//! closed forms of docs/physics.md (written out below) or by brute force over a
+//! grid of wheels, with Eq. (5) evaluated on the model's
+//! quartics (which `paper_equations.rs` proves against the paper's matrices).
 
 use model::{Mode, Wheel};
 use optimizer::problem::Problem;
@@ -89,7 +89,7 @@ fn meets_both(problem: &Problem, wheel: &Wheel, n: usize) -> bool {
         .all(|&mode| worst_on_grid(problem, wheel, mode, n) >= required(problem, mode))
 }
 
-/// DESIGN §2, longitudinal: with `CLα > 0`, `Cmα < 0` the mode is stable
+/// docs/physics.md, longitudinal: with `CLα > 0`, `Cmα < 0` the mode is stable
 /// iff `l` exceeds this, whatever the spin.
 fn longitudinal_floor(problem: &Problem, wheel: &Wheel, delta: f64) -> f64 {
     let a = &problem.system.aero;
@@ -100,7 +100,7 @@ fn longitudinal_floor(problem: &Problem, wheel: &Wheel, delta: f64) -> f64 {
         / (-a.reference_length * a.cm_alpha * delta * (delta * delta + 2.0))
 }
 
-/// DESIGN §2, lateral: with `−CYβ > CD`, `Cnβ > 0` the mode is stable iff
+/// docs/physics.md, lateral: with `−CYβ > CD`, `Cnβ > 0` the mode is stable iff
 /// `l` exceeds this.
 fn lateral_bound(problem: &Problem, wheel: &Wheel, delta: f64) -> f64 {
     let a = &problem.system.aero;
@@ -419,7 +419,7 @@ fn touching_weight_fraction_bounds_below_the_lightest_feasible_are_diagnosed() {
 
 #[test]
 fn a_longitudinal_mode_stable_only_on_short_cables_is_not_called_stable_at_any_length() {
-    // CLα + CD = 0 removes the heave damping Zw: DESIGN §2's floor no longer
+    // CLα + CD = 0 removes the heave damping Zw: The floor no longer
     // applies, and the mode is stable only on short cables.
     let problem = problem(&[("cl_alpha = 0.5", "cl_alpha = -0.8")]);
     let solution = solve(&problem, 3);

@@ -2,7 +2,7 @@
 //! solver: every point's energy against a brute-force nested 1-D solve
 //! written here (radius scan, bisection on spin, dense envelope grids), its
 //! feasibility on a grid ten times denser than the solver's, and the
-//! seed's closed-form stability bounds (DESIGN §2, seed Eqs. 6–7).
+//! paper's closed-form stability bounds (docs/physics.md, Eqs. 6–7).
 
 use model::{FlightCondition, Mode, SlungLoad, Wheel};
 use optimizer::envelope::GridSize;
@@ -212,7 +212,7 @@ fn every_front_point_is_stable_on_a_grid_ten_times_denser_than_the_solver() {
     }
 }
 
-/// DESIGN §2's closed-form shortest stable cables (seed Eqs. 6 and 7
+/// The closed-form shortest stable cables (Eqs. 6 and 7
 /// without their rounding), for a uniform box.
 fn closed_form_lengths(system: &SlungLoad, wheel: &Wheel, flight: &FlightCondition) -> (f64, f64) {
     let aero = &system.aero;
@@ -231,11 +231,11 @@ fn closed_form_lengths(system: &SlungLoad, wheel: &Wheel, flight: &FlightConditi
 }
 
 #[test]
-fn the_seeds_closed_forms_agree_that_every_front_point_is_stable() {
+fn the_papers_closed_forms_agree_that_every_front_point_is_stable() {
     for path in EXAMPLES {
         let problem = example(path);
         let aero = &problem.system.aero;
-        // Where the closed forms apply (DESIGN §2).
+        // Where the closed forms apply (docs/physics.md).
         assert!(
             -aero.cy_beta > aero.cd
                 && aero.cn_beta > 0.0

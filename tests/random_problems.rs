@@ -12,7 +12,7 @@
 //! `Cnβ < 0` (only spin can stabilise), `Cmα` near 0, small or negative
 //! `CLα`, `CYβ ≥ 0` (no spin helps).
 //!
-//! The check is written here from DESIGN §1 and seed Eq. (5), not taken
+//! The check is written here from docs/physics.md and Eq. (5), not taken
 //! from the model crate: a dense grid of the envelope on which every
 //! coefficient of both quartics is positive, `Δ3 = a3(a1a2 − a0a3) − a1²a4`
 //! is positive and `η = Δ3/(a1a2a3)` meets its requirement.
@@ -111,7 +111,7 @@ fn signed(lo: f64, hi: f64, positive: u32, negative: u32) -> impl Strategy<Value
     ]
 }
 
-/// Longitudinal margins are small: the seed's box reaches η ≈ 3·10⁻³ on
+/// Longitudinal margins are small: the paper's box reaches η ≈ 3·10⁻³ on
 /// long cables.
 fn longitudinal_requirement() -> impl Strategy<Value = f64> {
     prop_oneof![1 => Just(0.0), 1 => log_uniform(1e-7, 1e-4)]
@@ -211,7 +211,7 @@ fn spec(lateral: impl Strategy<Value = f64>) -> impl Strategy<Value = Spec> {
 const CABLES: [f64; 2] = [1.0, 2000.0];
 
 /// How a problem's cable range is chosen. Anywhere in [`CABLES`], most
-/// random problems are infeasible: by the longitudinal floor (DESIGN §2),
+/// random problems are infeasible: by the longitudinal floor (docs/physics.md),
 /// which no wheel lowers, or because the lateral bound is far above the
 /// cables and the wheel allowed is too small. So most start near the
 /// shortest cables on which the box alone would be stable: above the
@@ -355,7 +355,7 @@ longitudinal = {{ hurwitz = {longitudinal:?} }}
     }
 }
 
-/// The quartics of DESIGN §1, written out afresh: `(lateral, longitudinal)`,
+/// The quartics of docs/physics.md, written out afresh: `(lateral, longitudinal)`,
 /// each `[a0, …, a4]`.
 fn quartics(problem: &Problem, wheel: &Wheel, delta: f64, l: f64) -> ([f64; 5], [f64; 5]) {
     let load = &problem.system.load;

@@ -1,5 +1,5 @@
 """The slung load's quartics and Hurwitz margins in numpy, for the peer
-comparison (DESIGN.md section 1; mirrors crates/model/src/system.rs and
+comparison (docs/physics.md; mirrors crates/model/src/system.rs and
 quartic.rs, and stability::quartic_eta).
 
 Every function broadcasts: designs along the leading axes, the envelope
@@ -48,7 +48,7 @@ def hurwitz_requirement(margin, mode):
 
 
 def read_problem(path):
-    """Reads a problem file (FORMATS.md); trusts it, as slungwheel validates."""
+    """Reads a problem file (docs/formats.md); trusts it, as slungwheel validates."""
     with open(path, "rb") as f:
         doc = tomllib.load(f)
     load = doc["load"]

@@ -1,4 +1,4 @@
-//! The seed's equations of motion, matrices (1) and (2), as polynomial
+//! The equations of motion of Micale and Poli, matrices (1) and (2), as polynomial
 //! matrices in λ = d/dt. Their determinants are the characteristic
 //! equations; expanding them here, independently of [`crate::quartic`],
 //! is what proves Eqs. (3) and (4).

@@ -1,15 +1,15 @@
 //! The slung load with a reaction wheel: mass properties, aerodynamics,
-//! stability derivatives and the characteristic quartics of the seed,
+//! stability derivatives and the characteristic quartics of Micale and Poli,
 //! "Dynamics of Slung Bodies Utilizing a Rotating Wheel for Stability".
 //!
-//! * Longitudinal quartic, seed Eq. (3) with `B' = Bb + C1`:
+//! * Longitudinal quartic, Eq. (3) with `B' = Bb + C1`:
 //!   `a0 = m B' l²`, `a1 = −(a²B'Zw + h²B'Xu)`, `a2 = −(l² m U0 Mw + (l²/a) B' X0)`,
 //!   `a3 = h² U0 Xu Mw + a² Mw X0`, `a4 = (l²/a) X0 U0 Mw`.
-//! * Lateral quartic, seed Eq. (4) with `H = C1 ω1`:
+//! * Lateral quartic, Eq. (4) with `H = C1 ω1`:
 //!   `a0 = m C'`, `a1 = −Yv C'`, `a2 = −X0 C'/a + Nv m U0 + H² m/A'`,
 //!   `a3 = −(Nv X0 + H² Yv/A')`, `a4 = −(Nv U0 X0/a + H² X0/(a A'))`.
 //!
-//! Both are the determinants of the seed's matrices (1) and (2), which
+//! Both are the determinants of the paper's matrices (1) and (2), which
 //! [`eom`] builds as polynomial matrices in λ so that the expansions can be
 //! checked rather than trusted. [`state_space`] writes the same equations
 //! as `ẋ = A x`, with the tension change and the rigid-cable row eliminated,

@@ -237,7 +237,7 @@ pub struct Wheel {
 }
 
 impl Wheel {
-    /// No wheel at all (`w = 0`): the seed's box alone.
+    /// No wheel at all (`w = 0`): the paper's box alone.
     pub fn none() -> Self {
         Wheel {
             shape: WheelShape::Disk,
@@ -276,7 +276,7 @@ pub struct MassProperties {
     pub c1: f64,
     /// `A' = Ab + A1` (roll).
     pub a_roll: f64,
-    /// `B' = Bb + C1` (pitch; the seed drops `C1`, we keep it).
+    /// `B' = Bb + C1` (pitch; the paper drops `C1`, we keep it).
     pub b_pitch: f64,
     /// `C' = Cb + A1` (yaw).
     pub c_yaw: f64,
@@ -344,9 +344,9 @@ pub struct FlightCondition<T = f64> {
 }
 
 impl SlungLoad {
-    /// The seed's 8×8×20 ft, 10 000 lbf container (uniform box) with the
+    /// The paper's 8×8×20 ft, 10 000 lbf container (uniform box) with the
     /// aerodynamics of `problems/container-8x8x20.toml`, which stand in for
-    /// Poli & Cromack's data (the seed uses them but does not print them).
+    /// Poli & Cromack's data (the paper uses them but does not print them).
     pub fn container_8x8x20() -> Self {
         SlungLoad {
             units: Units::Imperial,

@@ -1,4 +1,4 @@
-//! Reading problem files (FORMATS.md, "Problem file"): the shipped examples
+//! Reading problem files (docs/formats.md, "Problem file"): the shipped examples
 //! parse to the values they state, and each kind of bad input is an error
 //! that says where it is and, for a value out of range, what is allowed.
 //! Bad inputs are the imperial example with one edit.

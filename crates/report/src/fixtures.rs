@@ -1,4 +1,4 @@
-//! Problems and solutions for the tests: the seed's container, and small
+//! Problems and solutions for the tests: the paper's container, and small
 //! hand-made fronts and diagnoses (the solver is too slow in debug builds).
 
 use std::path::Path;

@@ -1,9 +1,9 @@
-//! The seed's equations, "Dynamics of Slung Bodies Utilizing a Rotating
+//! The equations of Micale and Poli, "Dynamics of Slung Bodies Utilizing a Rotating
 //! Wheel for Stability": matrices (1) and (2) are the printed ones, their
-//! determinants are Eqs. (3) and (4) up to the factors DESIGN §1 states,
-//! the container's printed constants follow from DESIGN §1's inertias, and
-//! with the seed's aerodynamics every coefficient of Eqs. (3) and (4) is
-//! positive, as the seed says.
+//! determinants are Eqs. (3) and (4) up to the factors docs/physics.md states,
+//! the container's printed constants follow from the inertias of docs/physics.md, and
+//! with the paper's aerodynamics every coefficient of Eqs. (3) and (4) is
+//! positive, as the paper says.
 
 use model::eom::{PolyMatrix, lateral_matrix, longitudinal_matrix};
 use model::{
@@ -13,9 +13,9 @@ use model::{
 use proptest::prelude::*;
 use stability::Poly;
 
-/// The FORMATS.md example: the seed's 8×8×20 ft, 10 000 lbf container,
+/// The shipped example: the paper's 8×8×20 ft, 10 000 lbf container,
 /// with the example's aerodynamics standing in for Poli & Cromack's data,
-/// which the seed uses but does not print.
+/// which the paper uses but does not print.
 fn container_8x8x20() -> SlungLoad {
     SlungLoad::container_8x8x20()
 }
@@ -117,10 +117,10 @@ fn significant(coeffs: &[f64]) -> &[f64] {
     &coeffs[first..]
 }
 
-/// The seed's matrix (1), transcribed here from the printed equation with
+/// The paper's matrix (1), transcribed here from the printed equation with
 /// `Xw = Zu = Mu = Z0 = 0`; each entry's coefficients highest power of λ
 /// first.
-fn seed_matrix_1(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<Vec<f64>>> {
+fn paper_matrix_1(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<Vec<f64>>> {
     let (m, a, h) = (mass.m, l * f.sin_gamma, l * f.cos_gamma);
     let b = mass.b_pitch;
     vec![
@@ -161,9 +161,9 @@ fn seed_matrix_1(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<
     ]
 }
 
-/// The seed's matrix (2), transcribed from the printed equation with
+/// The paper's matrix (2), transcribed from the printed equation with
 /// `Lv = Z0 = 0`, `ω1 C1 = H`, `A + A1 = A'`, `C + A1 = C'`.
-fn seed_matrix_2(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<Vec<f64>>> {
+fn paper_matrix_2(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<Vec<f64>>> {
     let (m, a, spin) = (mass.m, l * f.sin_gamma, mass.h);
     vec![
         vec![
@@ -188,20 +188,20 @@ fn seed_matrix_2(mass: &MassProperties, f: &FlightCondition, l: f64) -> Vec<Vec<
     ]
 }
 
-/// Every entry of `matrix` equals the transcription `seed` (to rounding:
+/// Every entry of `matrix` equals the transcription `paper` (to rounding:
 /// both compute `a = l sin γ` and divide by it).
-fn assert_matrix_is(matrix: &PolyMatrix, seed: &[Vec<Vec<f64>>]) -> Result<(), TestCaseError> {
-    prop_assert_eq!(matrix.size(), seed.len());
-    for (i, (row, seed_row)) in matrix.rows.iter().zip(seed).enumerate() {
-        prop_assert_eq!(row.len(), seed_row.len());
-        for (j, (entry, expected)) in row.iter().zip(seed_row).enumerate() {
+fn assert_matrix_is(matrix: &PolyMatrix, paper: &[Vec<Vec<f64>>]) -> Result<(), TestCaseError> {
+    prop_assert_eq!(matrix.size(), paper.len());
+    for (i, (row, paper_row)) in matrix.rows.iter().zip(paper).enumerate() {
+        prop_assert_eq!(row.len(), paper_row.len());
+        for (j, (entry, expected)) in row.iter().zip(paper_row).enumerate() {
             let actual = significant(&entry.coeffs);
             let expected = significant(expected);
             prop_assert_eq!(actual.len(), expected.len(), "entry ({}, {})", i, j);
             for (x, y) in actual.iter().zip(expected) {
                 prop_assert!(
                     (x - y).abs() <= 1e-15 * y.abs(),
-                    "entry ({}, {}): {:?} but the seed has {:?}",
+                    "entry ({}, {}): {:?} but the paper has {:?}",
                     i,
                     j,
                     actual,
@@ -289,7 +289,7 @@ fn assert_same_polynomial(
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
-    /// Matrix (1) is the seed's, and its determinant is `−(a² + h²)/l³ ·
+    /// Matrix (1) is the paper's, and its determinant is `−(a² + h²)/l³ ·
     /// Eq. (3) = −(1/l) · Eq. (3)`, since `a = l sin γ` and `h = l cos γ`.
     #[test]
     fn longitudinal_determinant_is_eq3_over_minus_l(
@@ -298,13 +298,13 @@ proptest! {
         let mass = system.mass(&wheel);
         let flight = system.flight(delta);
         let matrix = longitudinal_matrix(&mass, &flight, l);
-        assert_matrix_is(&matrix, &seed_matrix_1(&mass, &flight, l))?;
+        assert_matrix_is(&matrix, &paper_matrix_1(&mass, &flight, l))?;
         let expected: Vec<f64> =
             longitudinal_quartic(&mass, &flight, l).iter().map(|a| -a / l).collect();
         assert_same_polynomial(&matrix.determinant(), &expected, &magnitude_permanent(&matrix))?;
     }
 
-    /// Matrix (2) is the seed's, and its determinant is `−A' λ² · Eq. (4)`:
+    /// Matrix (2) is the paper's, and its determinant is `−A' λ² · Eq. (4)`:
     /// `[−A'a0, −A'a1, −A'a2, −A'a3, −A'a4, 0, 0]`, the two neutral integrals.
     #[test]
     fn lateral_determinant_is_minus_a_prime_lambda_squared_eq4(
@@ -313,7 +313,7 @@ proptest! {
         let mass = system.mass(&wheel);
         let flight = system.flight(delta);
         let matrix = lateral_matrix(&mass, &flight, l);
-        assert_matrix_is(&matrix, &seed_matrix_2(&mass, &flight, l))?;
+        assert_matrix_is(&matrix, &paper_matrix_2(&mass, &flight, l))?;
         let mut expected: Vec<f64> = lateral_quartic(&mass, &flight, l)
             .iter()
             .map(|a| -mass.a_roll * a)
@@ -404,8 +404,8 @@ fn rounds_to(x: f64, decimals: i32, printed: f64) -> bool {
     (x * scale).round() == (printed * scale).round()
 }
 
-/// The container's constants printed in the seed (and quoted in DESIGN §1)
-/// follow from DESIGN §1's uniform box: `(Lx² + Lz²)/12 = 38.67` (B/m, and
+/// The container's constants printed in the paper (and in docs/physics.md)
+/// follow from the uniform box of docs/physics.md: `(Lx² + Lz²)/12 = 38.67` (B/m, and
 /// C/m = (Lx² + Ly²)/12, the 38.67 of Eq. (7)), `(Ly² + Lz²)/12 = 10.67`
 /// (A/m); Eq. (7)'s `1372 ≈ 4g · 10.67` and `32.2 ≈ g`.
 #[test]
@@ -428,7 +428,7 @@ fn container_8x8x20_constants() {
     assert_eq!(g, 32.174);
     assert!(rounds_to(g, 1, 32.2), "g = {g}");
     // 4 g A/m = 1372.76 ft³/s² rounds to 1373, not the printed 1372 (nor
-    // does 4 · 32.2 · 10.67 = 1374.3): the seed's constant is 0.06 % low,
+    // does 4 · 32.2 · 10.67 = 1374.3): the paper's constant is 0.06 % low,
     // as if from 4 · 32.174 · 10.66. Within its four digits' reach only.
     let constant = 4.0 * g * roll;
     assert!((constant - 1372.76).abs() < 0.005, "4 g A/m = {constant}");
@@ -442,10 +442,10 @@ fn container_8x8x20_constants() {
 /// (B/m)/c̄, 3.866 = 2 · 1.933 and 110.9 ≈ 57.3 · (B/m)/c̄ (the per-degree
 /// lift slope). Printed to four digits; two of them are rounded oddly:
 /// 2 · 1.9333 = 3.8667 (printed 3.866, i.e. 2 × the rounded 1.933), and
-/// 57.3 · 1.9333 = 110.78 (printed 110.9, 0.11 % high; DESIGN's
+/// 57.3 · 1.9333 = 110.78 (printed 110.9, 0.11 % high; docs/physics.md's
 /// "110.9 = 1.933·57.3" is 110.76).
 #[test]
-fn seed_eq6_constants() {
+fn paper_eq6_constants() {
     let system = container_8x8x20();
     let mass = system.mass(&Wheel::none());
     let pitch_over_chord = mass.b_pitch / mass.m / system.aero.reference_length;
@@ -455,12 +455,12 @@ fn seed_eq6_constants() {
     assert!(!rounds_to(57.3 * pitch_over_chord, 1, 110.9));
 }
 
-/// The seed: "using the aerodynamic data provided in Ref. 6, it is seen that
+/// The paper: "using the aerodynamic data provided in Ref. 6, it is seen that
 /// in Eqs. (3) and (4) all the coefficients are positive". With the
-/// example's data (CLα > 0, Cmα < 0, CYβ < 0, Cnβ > 0), over the seed's
+/// example's data (CLα > 0, Cmα < 0, CYβ < 0, Cnβ > 0), over the paper's
 /// D/W 0.01–0.2 and cables 10–1000 ft, with and without a wheel.
 #[test]
-fn every_coefficient_is_positive_with_the_seeds_aerodynamics() {
+fn every_coefficient_is_positive_with_the_papers_aerodynamics() {
     let system = container_8x8x20();
     let wheels = [
         Wheel::none(),
