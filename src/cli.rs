@@ -173,7 +173,12 @@ pub struct CheckArgs {
     pub from: Option<PathBuf>,
     /// Which point of --from, counted from 1 in front.json's order
     /// (lightest first).
-    #[arg(long, value_name = "N", requires = "from", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "N",
+        requires = "from",
+        allow_negative_numbers = true
+    )]
     pub point: Option<i128>,
     /// Print JSON: { "wheel": {…}, "lateral": {…}, "longitudinal": {…}, "limits": […], "pass": … }.
     #[arg(long)]
@@ -221,7 +226,12 @@ pub struct CurvesArgs {
     #[command(flatten)]
     pub wheel: WheelArgs,
     /// Drag-to-weight ratios, evenly spaced over the file's envelope.drag_to_weight (2–10000).
-    #[arg(long, value_name = "N", default_value_t = 15, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 15,
+        allow_negative_numbers = true
+    )]
     pub points: i128,
     /// Folder for curves.csv and curves.svg [default: out/<problem file stem>].
     #[arg(long, value_name = "DIR")]

@@ -143,7 +143,11 @@ fn check_from_refuses_a_front_of_another_problem_and_a_point_out_of_range() {
         "1",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("has no problem_sha256"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("has no problem_sha256"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 /// The least spin at which a wheel meets the example's lateral η ≥ 0.01
@@ -167,8 +171,12 @@ fn least_energy(problem: &Problem, fraction: f64, radius: f64) -> f64 {
             for j in 0..=6 {
                 let l = env.cable_length.lo
                     + (env.cable_length.hi - env.cable_length.lo) * j as f64 / 6.0;
-                worst =
-                    worst.min(quartic_eta(&model::quartic(Mode::Lateral, &mass, &flight, l)));
+                worst = worst.min(quartic_eta(&model::quartic(
+                    Mode::Lateral,
+                    &mass,
+                    &flight,
+                    l,
+                )));
             }
         }
         worst
@@ -186,7 +194,11 @@ fn least_energy(problem: &Problem, fraction: f64, radius: f64) -> f64 {
     );
     while hi - lo > 1e-14 * hi {
         let mid = 0.5 * (lo + hi);
-        if worst(mid) >= 0.01 { hi = mid } else { lo = mid }
+        if worst(mid) >= 0.01 {
+            hi = mid
+        } else {
+            lo = mid
+        }
     }
     0.5 * problem.system.mass(&wheel(0.0)).c1 * hi * hi
 }
@@ -220,7 +232,11 @@ fn select_picks_by_each_rule_and_its_sensitivities_match_an_oracle() {
 
     let near = picked(&["--wheel-weight", "1000"]);
     let nearest = (0..weights.len())
-        .min_by(|&a, &b| (weights[a] - 1000.0).abs().total_cmp(&(weights[b] - 1000.0).abs()))
+        .min_by(|&a, &b| {
+            (weights[a] - 1000.0)
+                .abs()
+                .total_cmp(&(weights[b] - 1000.0).abs())
+        })
         .unwrap();
     assert_eq!(near["point"], nearest + 1);
 
@@ -236,11 +252,13 @@ fn select_picks_by_each_rule_and_its_sensitivities_match_an_oracle() {
     assert!(stdout(&out).contains("the least energy on the front is"));
 
     // The documented knee: farthest from the chord in scaled log coordinates.
-    let (x, y): (Vec<f64>, Vec<f64>) = weights.iter().zip(&energies).map(|(w, e)| (w.ln(), e.ln())).unzip();
+    let (x, y): (Vec<f64>, Vec<f64>) = weights
+        .iter()
+        .zip(&energies)
+        .map(|(w, e)| (w.ln(), e.ln()))
+        .unzip();
     let n = x.len() - 1;
-    let off = |k: usize| {
-        ((x[k] - x[0]) / (x[n] - x[0]) - (y[k] - y[0]) / (y[n] - y[0])).abs()
-    };
+    let off = |k: usize| ((x[k] - x[0]) / (x[n] - x[0]) - (y[k] - y[0]) / (y[n] - y[0])).abs();
     let knee = (0..=n).max_by(|&a, &b| off(a).total_cmp(&off(b))).unwrap();
     let picked_knee = picked(&["--knee"]);
     assert_eq!(picked_knee["point"], knee + 1);
@@ -252,10 +270,14 @@ fn select_picks_by_each_rule_and_its_sensitivities_match_an_oracle() {
     let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
     let w = number(&points[knee]["wheel_fraction"]);
     let r = number(&points[knee]["radius"]);
-    assert_eq!(r, problem.wheel.radius.hi, "the knee sits on the radius limit");
+    assert_eq!(
+        r, problem.wheel.radius.hi,
+        "the knee sits on the radius limit"
+    );
     let h = 1e-4;
     let weight = problem.system.load.weight;
-    let slope = (least_energy(&problem, w * (1.0 + h), r) - least_energy(&problem, w * (1.0 - h), r))
+    let slope = (least_energy(&problem, w * (1.0 + h), r)
+        - least_energy(&problem, w * (1.0 - h), r))
         / (2.0 * h * w * weight);
     let reported = number(&picked_knee["de_dw1"]["value"]);
     assert!(
@@ -263,7 +285,8 @@ fn select_picks_by_each_rule_and_its_sensitivities_match_an_oracle() {
         "dE/dW1 {reported} vs oracle {slope}"
     );
     assert_eq!(picked_knee["de_dw1"]["difference"], "central");
-    let multiplier = -(least_energy(&problem, w, r * (1.0 + h)) - least_energy(&problem, w, r * (1.0 - h)))
+    let multiplier = -(least_energy(&problem, w, r * (1.0 + h))
+        - least_energy(&problem, w, r * (1.0 - h)))
         / (2.0 * h * r);
     let reported = number(&picked_knee["multipliers"]["max_radius"]["value"]);
     assert!(
@@ -303,14 +326,22 @@ fn front_json_gives_each_points_slack_and_slope() {
     let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
     let points = doc["points"].as_array().unwrap();
     for (k, p) in points.iter().enumerate() {
-        let active: Vec<&str> = p["active"].as_array().unwrap().iter().map(|a| a.as_str().unwrap()).collect();
+        let active: Vec<&str> = p["active"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap())
+            .collect();
         let slack = p["slack"].as_object().unwrap();
         for name in active.iter().filter(|a| !a.ends_with("_margin")) {
             assert!(!slack.contains_key(*name), "point {k}: {name} is active");
         }
         if !active.contains(&"max_tip_speed") {
             let tip = number(&p["tip_speed"]);
-            assert!((number(&slack["max_tip_speed"]) - (problem.wheel.max_tip_speed - tip)).abs() <= 1e-9);
+            assert!(
+                (number(&slack["max_tip_speed"]) - (problem.wheel.max_tip_speed - tip)).abs()
+                    <= 1e-9
+            );
         }
         if !active.contains(&"max_fraction") {
             let expected = problem.wheel.weight_fraction.hi - number(&p["wheel_fraction"]);

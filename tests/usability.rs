@@ -23,8 +23,17 @@ fn check_names_every_limit_a_design_breaks_and_exits_1() {
     let out_dir = dir.to_str().unwrap();
     let check = |w: &str, r: &str, spin: &str| {
         run(&[
-            "check", EXAMPLE, "--wheel-fraction", w, "--radius", r, "--spin", spin, "--json",
-            "--out", out_dir,
+            "check",
+            EXAMPLE,
+            "--wheel-fraction",
+            w,
+            "--radius",
+            r,
+            "--spin",
+            spin,
+            "--json",
+            "--out",
+            out_dir,
         ])
     };
     // 230 rad/s on 3 ft is a 690 ft/s tip against max_tip_speed = 600.
@@ -42,13 +51,23 @@ fn check_names_every_limit_a_design_breaks_and_exits_1() {
     assert_eq!(doc["wheel"]["wheel_weight"], 500.0);
     // 0.3 and 3.9 ft against 0.2 and 3.5 ft, in words.
     let big = run(&[
-        "check", EXAMPLE, "--fraction", "0.3", "--radius", "3.9", "--spin", "30", "--out",
+        "check",
+        EXAMPLE,
+        "--fraction",
+        "0.3",
+        "--radius",
+        "3.9",
+        "--spin",
+        "30",
+        "--out",
         out_dir,
     ]);
     assert_eq!(big.status.code(), Some(1));
     let text = stdout(&big);
     assert!(
-        text.contains("limit wheel.weight_fraction: wheel fraction W1/W 0.3 is above the allowed 0.2 — FAIL"),
+        text.contains(
+            "limit wheel.weight_fraction: wheel fraction W1/W 0.3 is above the allowed 0.2 — FAIL"
+        ),
         "{text}"
     );
     assert!(
@@ -61,34 +80,84 @@ fn check_names_every_limit_a_design_breaks_and_exits_1() {
 #[test]
 fn negative_numbers_parse_and_are_refused_with_the_allowed_range() {
     let base = [
-        "check", EXAMPLE, "--wheel-fraction", "0.05", "--radius", "3", "--spin", "60",
+        "check",
+        EXAMPLE,
+        "--wheel-fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "60",
     ];
     let cases: [(&[&str], &str, &str); 9] = [
-        (&["--spin", "-10"], "check", "--spin: -10 is out of range; expected a spin rate >= 0 rad/s"),
-        (&["--radius", "-3"], "check", "--radius: -3 is out of range; expected a radius > 0 ft"),
+        (
+            &["--spin", "-10"],
+            "check",
+            "--spin: -10 is out of range; expected a spin rate >= 0 rad/s",
+        ),
+        (
+            &["--radius", "-3"],
+            "check",
+            "--radius: -3 is out of range; expected a radius > 0 ft",
+        ),
         (
             &["--wheel-fraction", "-0.1"],
             "check",
             "--wheel-fraction: -0.1 is out of range; expected a wheel fraction W1/W in [0, 1)",
         ),
-        (&["--drag-to-weight", "-0.05"], "modes", "--drag-to-weight: -0.05 is out of range; expected D/W > 0"),
-        (&["--cable", "-100"], "modes", "--cable: -100 is out of range; expected a cable length > 0 ft"),
-        (&["--airspeed", "-60"], "modes", "--airspeed: -60 is out of range; expected an airspeed > 0 kt"),
-        (&["--points", "-5"], "curves", "--points: -5 is out of range; expected an integer in [2, 10000]"),
-        (&["--points", "-5"], "solve", "--points: -5 is out of range; expected an integer in [2, 10000]"),
-        (&["--duration", "-1"], "simulate", "--duration: -1 is out of range"),
+        (
+            &["--drag-to-weight", "-0.05"],
+            "modes",
+            "--drag-to-weight: -0.05 is out of range; expected D/W > 0",
+        ),
+        (
+            &["--cable", "-100"],
+            "modes",
+            "--cable: -100 is out of range; expected a cable length > 0 ft",
+        ),
+        (
+            &["--airspeed", "-60"],
+            "modes",
+            "--airspeed: -60 is out of range; expected an airspeed > 0 kt",
+        ),
+        (
+            &["--points", "-5"],
+            "curves",
+            "--points: -5 is out of range; expected an integer in [2, 10000]",
+        ),
+        (
+            &["--points", "-5"],
+            "solve",
+            "--points: -5 is out of range; expected an integer in [2, 10000]",
+        ),
+        (
+            &["--duration", "-1"],
+            "simulate",
+            "--duration: -1 is out of range",
+        ),
     ];
     for (flag, subcommand, message) in cases {
         let mut args: Vec<&str> = match subcommand {
             "check" => base.to_vec(),
             "modes" | "simulate" => {
-                vec![subcommand, EXAMPLE, "--drag-to-weight", "0.05", "--cable", "100"]
+                vec![
+                    subcommand,
+                    EXAMPLE,
+                    "--drag-to-weight",
+                    "0.05",
+                    "--cable",
+                    "100",
+                ]
             }
             _ => vec![subcommand, EXAMPLE],
         };
         // The flag under test replaces the base's value (an airspeed
         // replaces the D/W).
-        let replaced = if flag[0] == "--airspeed" { "--drag-to-weight" } else { flag[0] };
+        let replaced = if flag[0] == "--airspeed" {
+            "--drag-to-weight"
+        } else {
+            flag[0]
+        };
         if let Some(k) = args.iter().position(|a| *a == replaced) {
             args.drain(k..k + 2);
         }
@@ -121,10 +190,9 @@ fn solve_reads_the_problem_from_standard_input() {
     let out = feed(example_text().as_bytes(), &["solve", "-", "--quiet"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     // The default folder for standard input is out/stdin.
-    let doc: Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("out/stdin/front.json")).unwrap(),
-    )
-    .unwrap();
+    let doc: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/stdin/front.json")).unwrap())
+            .unwrap();
     assert_eq!(doc["status"], "optimal");
     assert!(stderr(&out).contains("wrote out/stdin/front.json"));
     let from_file = Problem::from_file(&root().join(EXAMPLE)).unwrap();
@@ -132,10 +200,17 @@ fn solve_reads_the_problem_from_standard_input() {
     // The file's limit holds for standard input too.
     let mut huge = example_text().into_bytes();
     huge.resize((1 << 20) + 10, b' ');
-    let out = feed(&huge, &["solve", "-", "--out", dir.join("huge").to_str().unwrap()]);
+    let out = feed(
+        &huge,
+        &["solve", "-", "--out", dir.join("huge").to_str().unwrap()],
+    );
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("standard input"), "{}", stderr(&out));
-    assert!(stderr(&out).contains("larger than 1 MiB"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("larger than 1 MiB"),
+        "{}",
+        stderr(&out)
+    );
     assert!(!dir.join("huge").exists());
 }
 
@@ -147,12 +222,28 @@ fn status_lines_go_to_standard_error_and_data_to_standard_output() {
         vec!["solve", EXAMPLE, "--points", "3", "--out", out_dir],
         vec!["curves", EXAMPLE, "--points", "3", "--out", out_dir],
         vec![
-            "check", EXAMPLE, "--wheel-fraction", "0.05", "--radius", "3", "--spin", "100", "--out",
+            "check",
+            EXAMPLE,
+            "--wheel-fraction",
+            "0.05",
+            "--radius",
+            "3",
+            "--spin",
+            "100",
+            "--out",
             out_dir,
         ],
         vec![
-            "simulate", EXAMPLE, "--drag-to-weight", "0.05", "--cable", "100", "--duration", "10",
-            "--out", out_dir,
+            "simulate",
+            EXAMPLE,
+            "--drag-to-weight",
+            "0.05",
+            "--cable",
+            "100",
+            "--duration",
+            "10",
+            "--out",
+            out_dir,
         ],
     ] {
         let out = run(&args);
@@ -171,7 +262,11 @@ fn quiet_silences_the_table_only_and_table_full_prints_every_point() {
         args.extend(extra);
         run(&args)
     };
-    let rows = |text: &str| text.lines().filter(|l| l.contains("lateral_margin")).count();
+    let rows = |text: &str| {
+        text.lines()
+            .filter(|l| l.contains("lateral_margin"))
+            .count()
+    };
     let short = solve(&[]);
     assert_eq!(rows(&stdout(&short)), 20);
     assert!(stdout(&short).contains("… 10 more points (points 11–20)"));
@@ -181,7 +276,10 @@ fn quiet_silences_the_table_only_and_table_full_prints_every_point() {
     assert!(stdout(&quiet).is_empty());
     assert!(stderr(&quiet).contains("wrote"));
     // Errors and the diagnosis are never silenced.
-    let text = example_text().replace("cable_length = [60.0, 150.0]", "cable_length = [10.0, 40.0]");
+    let text = example_text().replace(
+        "cable_length = [60.0, 150.0]",
+        "cable_length = [10.0, 40.0]",
+    );
     let short_cables = dir.join("short.toml");
     std::fs::write(&short_cables, text).unwrap();
     let infeasible = run(&[
@@ -201,7 +299,15 @@ fn quiet_silences_the_table_only_and_table_full_prints_every_point() {
 #[test]
 fn front_json_says_what_produced_it() {
     let dir = scratch("provenance");
-    let out = run(&["solve", EXAMPLE, "--points", "3", "--quiet", "--out", dir.to_str().unwrap()]);
+    let out = run(&[
+        "solve",
+        EXAMPLE,
+        "--points",
+        "3",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0));
     let doc: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("front.json")).unwrap()).unwrap();
@@ -212,11 +318,20 @@ fn front_json_says_what_produced_it() {
         .output()
         .expect("sha256sum runs");
     let expected = String::from_utf8(sum.stdout).unwrap();
-    assert_eq!(doc["problem_sha256"], expected.split_whitespace().next().unwrap());
+    assert_eq!(
+        doc["problem_sha256"],
+        expected.split_whitespace().next().unwrap()
+    );
     let input = &doc["input"];
-    assert_eq!(input["envelope"]["cable_length"], serde_json::json!([60.0, 150.0]));
+    assert_eq!(
+        input["envelope"]["cable_length"],
+        serde_json::json!([60.0, 150.0])
+    );
     assert_eq!(input["wheel"]["max_tip_speed"], 600.0);
-    assert_eq!(input["stability"]["lateral"], serde_json::json!({ "hurwitz": 0.01 }));
+    assert_eq!(
+        input["stability"]["lateral"],
+        serde_json::json!({ "hurwitz": 0.01 })
+    );
     assert_eq!(input["units_of"]["load.weight"], "lbf");
 
     // front.csv: the original columns, then units, active and slope.
@@ -232,10 +347,18 @@ fn front_json_says_what_produced_it() {
     let column = |name: &str| header.iter().position(|h| h == name).unwrap();
     for (row, point) in reader.records().zip(doc["points"].as_array().unwrap()) {
         let row = row.unwrap();
-        let active: Vec<&str> = point["active"].as_array().unwrap().iter().map(|a| a.as_str().unwrap()).collect();
+        let active: Vec<&str> = point["active"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap())
+            .collect();
         assert_eq!(&row[column("active")], active.join(";"));
         assert_eq!(&row[column("units")], "imperial");
-        assert_eq!(row[column("de_dw1")].parse::<f64>().unwrap(), point["de_dw1"].as_f64().unwrap());
+        assert_eq!(
+            row[column("de_dw1")].parse::<f64>().unwrap(),
+            point["de_dw1"].as_f64().unwrap()
+        );
     }
 }
 
@@ -283,35 +406,81 @@ fn curves_gives_the_shortest_cable_meeting_each_requirement() {
         let plain: f64 = row[column("lateral_cable_min")].parse().unwrap();
         let damped: f64 = row[column("lateral_damping_cable_min")].parse().unwrap();
         let hurwitz: f64 = row[column("lateral_hurwitz_cable_min")].parse().unwrap();
-        assert!(damped > plain && hurwitz > plain, "{damped} {hurwitz} {plain}");
+        assert!(
+            damped > plain && hurwitz > plain,
+            "{damped} {hurwitz} {plain}"
+        );
         // The damping ratio crosses 0.002 there, and only there.
         assert!(lateral_damping(&problem, delta, damped * (1.0 - 1e-6)) < 0.002);
         assert!(lateral_damping(&problem, delta, damped * (1.0 + 1e-6)) > 0.002);
         // An empty cell, not inf, where no upper end exists.
         assert_eq!(&row[column("lateral_damping_cable_max")], "");
     }
-    let json = run(&["curves", path.to_str().unwrap(), "--points", "3", "--json", "--out", dir.to_str().unwrap()]);
+    let json = run(&[
+        "curves",
+        path.to_str().unwrap(),
+        "--points",
+        "3",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
     let doc: Value = serde_json::from_slice(&json.stdout).unwrap();
     let first = &doc["rows"][0];
-    assert!(first["required"]["lateral_damping"]["cable_min"].as_f64().unwrap() > 0.0);
-    assert_eq!(first["required"]["lateral_damping"]["cable_max"], Value::Null);
+    assert!(
+        first["required"]["lateral_damping"]["cable_min"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    assert_eq!(
+        first["required"]["lateral_damping"]["cable_max"],
+        Value::Null
+    );
 }
 
 #[test]
 fn modes_says_what_spins_and_prints_json() {
-    let text = stdout(&run(&["modes", EXAMPLE, "--drag-to-weight", "0.05", "--cable", "100"]));
+    let text = stdout(&run(&[
+        "modes",
+        EXAMPLE,
+        "--drag-to-weight",
+        "0.05",
+        "--cable",
+        "100",
+    ]));
     assert!(text.contains("wheel: none (the box alone)"), "{text}");
-    assert!(text.contains("a0 λ⁴ + a1 λ³ + a2 λ² + a3 λ + a4 with"), "{text}");
+    assert!(
+        text.contains("a0 λ⁴ + a1 λ³ + a2 λ² + a3 λ + a4 with"),
+        "{text}"
+    );
     let out = run(&[
-        "modes", EXAMPLE, "--drag-to-weight", "0.05", "--cable", "100", "--fraction", "0.05",
-        "--radius", "3", "--spin", "60", "--json",
+        "modes",
+        EXAMPLE,
+        "--drag-to-weight",
+        "0.05",
+        "--cable",
+        "100",
+        "--fraction",
+        "0.05",
+        "--radius",
+        "3",
+        "--spin",
+        "60",
+        "--json",
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(doc["wheel"]["wheel_fraction"], 0.05);
     // Stable with that wheel (the README's example), by its roots.
     for p in doc["polynomials"].as_array().unwrap() {
-        assert!(p["roots"].as_array().unwrap().iter().all(|r| r["re"].as_f64().unwrap() < 0.0));
+        assert!(
+            p["roots"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|r| r["re"].as_f64().unwrap() < 0.0)
+        );
         assert_eq!(p["stable"], true);
     }
 }

@@ -52,7 +52,11 @@ pub fn run(args: CurvesArgs) -> Result<Outcome> {
     let requirements = requirements_of(&problem);
     // The box alone is drawn for comparison; its requirement columns are
     // not needed when a wheel is given.
-    let bare_requirements = if wheel.is_some() { &[][..] } else { &requirements[..] };
+    let bare_requirements = if wheel.is_some() {
+        &[][..]
+    } else {
+        &requirements[..]
+    };
     let bare = curve_rows(&problem, &Wheel::none(), &deltas, bare_requirements);
     let with_wheel = wheel.map(|w| curve_rows(&problem, &w, &deltas, &requirements));
     let label = wheel.map(|w| {

@@ -5,9 +5,9 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use model::Wheel;
+use optimizer::Active;
 use optimizer::problem::Problem;
 use optimizer::sensitivity::constraint_named;
-use optimizer::Active;
 use serde_json::Value;
 
 use super::say;
@@ -55,8 +55,8 @@ pub fn read_front(path: &Path, problem: &Problem) -> Result<Front> {
             MAX_FRONT_BYTES >> 20
         );
     }
-    let doc: Value = serde_json::from_slice(&bytes)
-        .with_context(|| format!("--from: {shown} is not JSON"))?;
+    let doc: Value =
+        serde_json::from_slice(&bytes).with_context(|| format!("--from: {shown} is not JSON"))?;
     let Some(sha) = doc.get("problem_sha256").and_then(Value::as_str) else {
         bail!(
             "--from: {shown} has no problem_sha256, so nothing says which problem it was solved \
@@ -92,7 +92,9 @@ pub fn read_front(path: &Path, problem: &Problem) -> Result<Front> {
     let points = points
         .iter()
         .enumerate()
-        .map(|(k, point)| design(problem, point).with_context(|| format!("--from: point {} of {shown}", k + 1)))
+        .map(|(k, point)| {
+            design(problem, point).with_context(|| format!("--from: point {} of {shown}", k + 1))
+        })
         .collect::<Result<Vec<_>>>()?;
     Ok(Front { points })
 }
@@ -131,6 +133,8 @@ fn design(problem: &Problem, point: &Value) -> Result<FrontDesign> {
 pub fn point_index(point: i128, count: usize) -> Result<usize> {
     match usize::try_from(point) {
         Ok(n) if (1..=count).contains(&n) => Ok(n - 1),
-        _ => bail!("--point: {point} is out of range; expected an integer in [1, {count}] (the front's points, counted from 1)"),
+        _ => bail!(
+            "--point: {point} is out of range; expected an integer in [1, {count}] (the front's points, counted from 1)"
+        ),
     }
 }

@@ -129,7 +129,10 @@ fn drive(
             "front.json",
             report::drive::drive_json(problem, &solution, &run),
         ),
-        ("front.csv", report::drive::drive_csv(problem, &solution, &run)),
+        (
+            "front.csv",
+            report::drive::drive_csv(problem, &solution, &run),
+        ),
         (
             "front.svg",
             report::drive::drive_svg(problem, &solution, &run)?.into_bytes(),

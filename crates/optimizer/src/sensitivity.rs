@@ -182,7 +182,12 @@ pub struct Slack {
 /// `[wheel]` section, and each requirement of a mode whose margin is not
 /// active (a requirement's slack is sampled, an upper bound of the true
 /// slack).
-pub fn slacks(problem: &Problem, wheel: &model::Wheel, reports: &[&crate::ModeReport], active: &[Active]) -> Vec<Slack> {
+pub fn slacks(
+    problem: &Problem,
+    wheel: &model::Wheel,
+    reports: &[&crate::ModeReport],
+    active: &[Active],
+) -> Vec<Slack> {
     let bounds = &problem.wheel;
     let mut out = Vec::new();
     let mut limit = |constraint: Active, value: f64| {
@@ -195,9 +200,18 @@ pub fn slacks(problem: &Problem, wheel: &model::Wheel, reports: &[&crate::ModeRe
     };
     limit(Active::MaxRadius, bounds.radius.hi - wheel.radius);
     limit(Active::MinRadius, wheel.radius - bounds.radius.lo);
-    limit(Active::MaxTipSpeed, bounds.max_tip_speed - wheel.tip_speed());
-    limit(Active::MaxFraction, bounds.weight_fraction.hi - wheel.fraction);
-    limit(Active::MinFraction, wheel.fraction - bounds.weight_fraction.lo);
+    limit(
+        Active::MaxTipSpeed,
+        bounds.max_tip_speed - wheel.tip_speed(),
+    );
+    limit(
+        Active::MaxFraction,
+        bounds.weight_fraction.hi - wheel.fraction,
+    );
+    limit(
+        Active::MinFraction,
+        wheel.fraction - bounds.weight_fraction.lo,
+    );
     for report in reports {
         if active.contains(&margin_constraint(report.mode)) {
             continue;
@@ -334,9 +348,7 @@ pub fn multipliers(
         };
         out.push(Multiplier {
             name,
-            value: bound_multiplier(
-                problem, fraction, energy, bound, allowed, relax_up, &*set,
-            )?,
+            value: bound_multiplier(problem, fraction, energy, bound, allowed, relax_up, &*set)?,
         });
     }
     Ok(out)
@@ -372,7 +384,9 @@ fn bound_multiplier(
         return Ok(Err("the bound can be moved neither way"));
     };
     if relax_up && d.difference == Difference::Backward {
-        return Ok(Err("the bound cannot be relaxed (the box or the range ends there)"));
+        return Ok(Err(
+            "the bound cannot be relaxed (the box or the range ends there)",
+        ));
     }
     if !relax_up && d.difference == Difference::Forward {
         return Ok(Err("the bound cannot be relaxed (the range ends there)"));

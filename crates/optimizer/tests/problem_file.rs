@@ -940,7 +940,11 @@ fn an_airspeed_range_is_read_as_its_drag_to_weight_range() {
     assert!((d.lo - drag_to_weight_at_knots(40.0)).abs() <= 1e-15);
     assert_eq!(parsed(IMPERIAL).airspeed, None);
     // SI airspeeds are in m/s.
-    let si = parsed(&edit(SI, "drag_to_weight = [0.03, 0.10]", "airspeed = [20, 40]"));
+    let si = parsed(&edit(
+        SI,
+        "drag_to_weight = [0.03, 0.10]",
+        "airspeed = [20, 40]",
+    ));
     let u: f64 = 20.0;
     let expected = 0.5 * 1.225 * u * u * 5.94579 * 0.8 / 44_482.2;
     assert_relatively_close(si.envelope.drag_to_weight.lo, expected, "SI low end");
@@ -986,7 +990,11 @@ fn wheel_fraction_is_another_spelling_of_weight_fraction() {
         "wheel.wheel_fraction",
         "another spelling of wheel.weight_fraction; give one",
     );
-    assert_field_error(&without_line("weight_fraction"), "wheel.weight_fraction", "missing");
+    assert_field_error(
+        &without_line("weight_fraction"),
+        "wheel.weight_fraction",
+        "missing",
+    );
 }
 
 #[test]

@@ -416,7 +416,11 @@ mod tests {
     fn hand_made_rows() -> Vec<CurveRow> {
         vec![
             row(0.03, cables(&[(51.5, f64::INFINITY)]), cables(&[])),
-            row(0.1, cables(&[(15.25, 400.0), (900.0, f64::INFINITY)]), cables(&[(0.0, f64::INFINITY)])),
+            row(
+                0.1,
+                cables(&[(15.25, 400.0), (900.0, f64::INFINITY)]),
+                cables(&[(0.0, f64::INFINITY)]),
+            ),
         ]
     }
 
@@ -499,9 +503,7 @@ mod tests {
         let rows = hand_made_rows();
         let with_wheel: Vec<CurveRow> = [0.03, 0.06, 0.1]
             .iter()
-            .map(|&drag_to_weight| {
-                CurveRow::compute(&problem.system, &wheel, drag_to_weight, &[])
-            })
+            .map(|&drag_to_weight| CurveRow::compute(&problem.system, &wheel, drag_to_weight, &[]))
             .collect();
         let label = "wheel W1/W 0.05, r 3.5 ft, 100 rad/s";
         let svg = curves_svg(&problem, &rows, Some(&with_wheel), Some(label)).unwrap();

@@ -845,7 +845,12 @@ mod tests {
         // Radius and tip speed active: only the others have slack.
         assert_eq!(
             keys(&slack(0)),
-            set(&["min_radius", "min_fraction", "max_fraction", "longitudinal_hurwitz"])
+            set(&[
+                "min_radius",
+                "min_fraction",
+                "max_fraction",
+                "longitudinal_hurwitz"
+            ])
         );
         let close = |a: &Value, b: f64| (a.as_f64().unwrap() - b).abs() <= 1e-12;
         assert!(close(&slack(0)["min_radius"], 3.5 - 0.3));
@@ -903,7 +908,10 @@ mod tests {
         let column = |name: &str| header.iter().position(|h| h == name).unwrap();
         let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
         assert_eq!(rows[1][column("de_dw1")].parse::<f64>().unwrap(), slope(1));
-        assert_eq!(&rows[0][column("active")], "lateral_margin;max_radius;max_tip_speed");
+        assert_eq!(
+            &rows[0][column("active")],
+            "lateral_margin;max_radius;max_tip_speed"
+        );
         assert_eq!(&rows[0][column("units")], "imperial");
         assert_eq!(
             rows[0][column("lateral_airspeed")].parse::<f64>().unwrap(),

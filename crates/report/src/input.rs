@@ -192,9 +192,15 @@ mod tests {
         assert_eq!(input["load"]["weight"], 10_000.0);
         assert_eq!(input["load"]["gyration"], serde_json::Value::Null);
         assert_eq!(input["aero"]["air_density"], 0.002377);
-        assert_eq!(input["envelope"]["drag_to_weight"], serde_json::json!([0.03, 0.1]));
+        assert_eq!(
+            input["envelope"]["drag_to_weight"],
+            serde_json::json!([0.03, 0.1])
+        );
         assert!(input["envelope"].get("airspeed").is_none());
-        assert_eq!(input["wheel"]["weight_fraction"], serde_json::json!([0.002, 0.2]));
+        assert_eq!(
+            input["wheel"]["weight_fraction"],
+            serde_json::json!([0.002, 0.2])
+        );
         assert_eq!(input["stability"]["lateral"]["hurwitz"], 0.01);
         assert_eq!(input["front"]["points"], 30);
         assert_eq!(input["units_of"]["wheel.max_tip_speed"], "ft/s");

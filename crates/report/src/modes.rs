@@ -197,8 +197,8 @@ fn modes_file(input: &ModesInput) -> Result<ModesFile, StabilityError> {
 
 /// `modes --json`.
 pub fn modes_json(input: &ModesInput) -> Result<Vec<u8>, StabilityError> {
-    let mut json = serde_json::to_vec_pretty(&modes_file(input)?)
-        .expect("plain structs serialise to JSON");
+    let mut json =
+        serde_json::to_vec_pretty(&modes_file(input)?).expect("plain structs serialise to JSON");
     json.push(b'\n');
     Ok(json)
 }
@@ -355,11 +355,20 @@ mod tests {
         let problem = container();
         let alone = input(&problem, None);
         assert!(alone.contains("wheel: none (the box alone)"), "{alone}");
-        assert!(alone.contains("a0 λ⁴ + a1 λ³ + a2 λ² + a3 λ + a4 with"), "{alone}");
+        assert!(
+            alone.contains("a0 λ⁴ + a1 λ³ + a2 λ² + a3 λ + a4 with"),
+            "{alone}"
+        );
         // Every margin is written with the same significant digits: no
         // 16-digit η next to a six-decimal one.
         for line in alone.lines().filter(|l| l.contains("η =")) {
-            let value = line.split("η = ").nth(1).unwrap().split(' ').next().unwrap();
+            let value = line
+                .split("η = ")
+                .nth(1)
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap();
             let mantissa = value.split('e').next().unwrap();
             let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
             let significant = digits.trim_start_matches('0').len();
@@ -372,7 +381,10 @@ mod tests {
             spin: 60.0,
         };
         let with = input(&problem, Some(&wheel));
-        assert!(with.contains("wheel: disk of 500 lbf (W1/W 0.05), radius 3 ft"), "{with}");
+        assert!(
+            with.contains("wheel: disk of 500 lbf (W1/W 0.05), radius 3 ft"),
+            "{with}"
+        );
         assert!(with.contains("airspeed U0"), "{with}");
     }
 

@@ -125,7 +125,8 @@ pub fn select_text(s: &Selection) -> String {
         };
         out += &format!("  {}: {value}\n", m.name);
     }
-    out += "slack of the inactive constraints (requirements: sampled worst case beyond the bound):\n";
+    out +=
+        "slack of the inactive constraints (requirements: sampled worst case beyond the bound):\n";
     if s.slacks.is_empty() {
         out += "  none\n";
     }
@@ -313,7 +314,10 @@ mod tests {
         ] {
             assert!(text.contains(part), "{part} missing from\n{text}");
         }
-        assert!(text.contains("at D/W 0.03 (U0 41.6 kt), cable 60 ft"), "{text}");
+        assert!(
+            text.contains("at D/W 0.03 (U0 41.6 kt), cable 60 ft"),
+            "{text}"
+        );
         let json: serde_json::Value = serde_json::from_slice(&select_json(&selection)).unwrap();
         assert_eq!(json["multipliers"]["max_radius"]["value"], 51_234.5);
         assert_eq!(json["multipliers"]["max_radius"]["unit"], "ft·lbf per ft");

@@ -350,7 +350,10 @@ mod tests {
         let table = front_table(&problem, &optimal(&problem), TableLength::Full);
         let first = table.lines().next().unwrap();
         assert_eq!(first.matches("(SI)").count(), 1, "{first}");
-        assert!(first.ends_with("units: si (m, N, kg, s; airspeed m/s)"), "{first}");
+        assert!(
+            first.ends_with("units: si (m, N, kg, s; airspeed m/s)"),
+            "{first}"
+        );
         assert!(!first.contains("(si)"), "{first}");
     }
 
@@ -400,8 +403,9 @@ mod tests {
         let table = front_table(&problem, &optimal(&problem), TableLength::Full);
         let header = table.lines().nth(1).unwrap();
         assert!(header.contains("longitudinal σ [1/s]"), "{header}");
-        assert!(!front_table(&container(), &optimal(&container()), TableLength::Full)
-            .contains("σ ["));
+        assert!(
+            !front_table(&container(), &optimal(&container()), TableLength::Full).contains("σ [")
+        );
     }
 
     #[test]
@@ -477,7 +481,11 @@ mod tests {
     #[test]
     fn infeasible_table_gives_the_diagnosis() {
         let problem = container();
-        let table = front_table(&problem, &infeasible(lateral_diagnosis()), TableLength::Full);
+        let table = front_table(
+            &problem,
+            &infeasible(lateral_diagnosis()),
+            TableLength::Full,
+        );
         assert!(table.contains("infeasible: no allowed wheel reaches a lateral Hurwitz margin"));
         assert!(
             table
