@@ -425,7 +425,7 @@ mod tests {
     #[test]
     fn airspeed_and_drag_to_weight_are_inverse() {
         let system = SlungLoad::container_8x8x20();
-        let u = 60.0 * 6076.115_485_564_304 / 3600.0;
+        let u = 60.0 * 6_076.115_485_564_304 / 3600.0;
         let drag = 0.5 * 0.002377 * u * u * 64.0 * 0.8;
         let delta = system.drag_to_weight_at(60.0);
         assert!((delta - drag / 10_000.0).abs() <= 1e-15, "{delta}");

@@ -259,6 +259,14 @@ pub struct Multiplier {
     pub value: Result<Derivative, &'static str>,
 }
 
+/// A limit of the `[wheel]` section as a bound to move.
+struct Limit {
+    value: f64,
+    allowed: (f64, f64),
+    relax_up: bool,
+    set: fn(&mut Problem, f64),
+}
+
 /// The multiplier of every constraint in `active` at the design of weight
 /// fraction `fraction` (energy `energy`): the bound moved by
 /// [`RELATIVE_STEP`] of itself both ways and the design at that weight
@@ -274,36 +282,29 @@ pub fn multipliers(
     let box_radius = problem.system.load.max_wheel_radius();
     for &constraint in active {
         let bounds = problem.wheel;
-        // Each case: the bound, its allowed interval, whether relaxing
-        // raises it, and the problem with the bound set to a value.
-        let (name, bound, allowed, relax_up, set): (
-            String,
-            f64,
-            (f64, f64),
-            bool,
-            Box<dyn Fn(&mut Problem, f64)>,
-        ) = match constraint {
-            Active::MaxRadius => (
-                constraint.name().to_owned(),
+        // A limit: its value, the interval it may move in, whether
+        // relaxing raises it, and how to set it.
+        let limit = |value, allowed, relax_up, set: fn(&mut Problem, f64)| Limit {
+            value,
+            allowed,
+            relax_up,
+            set,
+        };
+        let limit = match constraint {
+            Active::MaxRadius => limit(
                 bounds.radius.hi,
                 (bounds.radius.lo, box_radius),
                 true,
-                Box::new(|p, x| p.wheel.radius.hi = x),
+                |p, x| p.wheel.radius.hi = x,
             ),
-            Active::MinRadius => (
-                constraint.name().to_owned(),
-                bounds.radius.lo,
-                (0.0, bounds.radius.hi),
-                false,
-                Box::new(|p, x| p.wheel.radius.lo = x),
-            ),
-            Active::MaxTipSpeed => (
-                constraint.name().to_owned(),
-                bounds.max_tip_speed,
-                (0.0, f64::INFINITY),
-                true,
-                Box::new(|p, x| p.wheel.max_tip_speed = x),
-            ),
+            Active::MinRadius => limit(bounds.radius.lo, (0.0, bounds.radius.hi), false, |p, x| {
+                p.wheel.radius.lo = x
+            }),
+            Active::MaxTipSpeed => {
+                limit(bounds.max_tip_speed, (0.0, f64::INFINITY), true, |p, x| {
+                    p.wheel.max_tip_speed = x
+                })
+            }
             Active::MaxFraction | Active::MinFraction => {
                 let slope = weight_bound_multiplier(problem, constraint, fraction, energy)?;
                 out.push(Multiplier {
@@ -347,8 +348,16 @@ pub fn multipliers(
             }
         };
         out.push(Multiplier {
-            name,
-            value: bound_multiplier(problem, fraction, energy, bound, allowed, relax_up, &*set)?,
+            name: constraint.name().to_owned(),
+            value: bound_multiplier(
+                problem,
+                fraction,
+                energy,
+                limit.value,
+                limit.allowed,
+                limit.relax_up,
+                &limit.set,
+            )?,
         });
     }
     Ok(out)
