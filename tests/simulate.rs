@@ -135,7 +135,9 @@ fn the_late_response_decays_at_the_rate_of_the_slowest_root_with_and_without_the
         dir.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    assert!(stdout(&out).contains("wrote"), "{}", stdout(&out));
+    // Status lines go to standard error, as for every command.
+    assert!(stderr(&out).contains("wrote"), "{}", stderr(&out));
+    assert!(!stdout(&out).contains("wrote"));
 
     let table = Table::read(&dir.join("simulate.csv"));
     assert_eq!(table.header[0], "time [s]");

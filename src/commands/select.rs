@@ -216,10 +216,9 @@ mod tests {
 
     #[test]
     fn the_knee_is_where_the_front_bends() {
-        // E = 1/W1 is a straight line in log coordinates: no point is
-        // off the chord, and the ends tie at 0 (the first wins).
-        let hyperbola: Vec<(f64, f64)> = (1..=5).map(|k| (k as f64, 1.0 / k as f64)).collect();
-        assert_eq!(knee(&front(&hyperbola)), 0);
+        // A front that falls slowly, then steeply, bends at its late point.
+        let late = [(1.0, 1000.0), (2.0, 900.0), (4.0, 800.0), (8.0, 10.0)];
+        assert_eq!(knee(&front(&late)), 2);
         // An L: the energy falls steeply, then barely.
         let l_shape = [(1.0, 1000.0), (2.0, 20.0), (4.0, 12.0), (8.0, 10.0)];
         assert_eq!(knee(&front(&l_shape)), 1);
