@@ -11,6 +11,9 @@
 //! * `front_points/*`, `front_grid/*`: how the front grows with the number
 //!   of points and with the solver's envelope grid, on one thread so that
 //!   the numbers count work rather than parallel speed-up.
+//! * `front_kind/*`: the 30-point front, on all threads, with the lateral
+//!   requirement stated as η (the example's), as a decay rate and as a
+//!   damping ratio: what each kind of proof costs.
 //!
 //! Every bench checks its answer once before timing it, so that a fast
 //! wrong answer fails instead of passing. Short runs while developing:
@@ -215,14 +218,29 @@ fn worst_case(c: &mut Criterion) {
     let mut group = c.benchmark_group("envelope");
     for (mode, reported) in Mode::ALL.into_iter().zip(design.worst) {
         let f = margins.along(mode, Kind::Hurwitz);
+        let limits = envelope::minimize_on_cable_limits(&problem.envelope, grid.drag_to_weight, &f);
         let search = envelope::minimize(&problem.envelope, grid, &f);
         let dense = envelope::minimize_dense(&problem.envelope, grid, &f);
-        // The search is what `solve` reported for this wheel, and the
-        // denser search can only find a lower worst case.
-        assert_eq!(search.point, reported, "{} worst case", mode.name());
+        // The search on the cable limits is what `solve` reported for this
+        // wheel (the wheel's spin, rounded to rad/s, moves the value by
+        // rounding only); the whole-envelope searches find the same worst
+        // case, and the denser one can only find a lower one.
+        assert_eq!(
+            (limits.point.drag_to_weight, limits.point.cable_length),
+            (reported.drag_to_weight, reported.cable_length),
+            "{} worst case",
+            mode.name()
+        );
+        assert!((limits.point.value - reported.value).abs() <= 1e-12 * reported.value.abs());
+        assert!((search.point.value - limits.point.value).abs() <= 1e-12 * reported.value.abs());
         assert!(dense.point.value <= search.point.value);
         assert!(search.point.value - dense.point.value <= 1e-9);
         assert!(search.evaluations > grid.points() as u64);
+        group.bench_function(format!("minimize_on_cable_limits/{}", mode.name()), |b| {
+            b.iter(|| {
+                envelope::minimize_on_cable_limits(&problem.envelope, grid.drag_to_weight, &f)
+            })
+        });
         group.bench_function(format!("minimize/{}", mode.name()), |b| {
             b.iter(|| envelope::minimize(&problem.envelope, black_box(grid), &f))
         });
@@ -345,5 +363,50 @@ fn scaling(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, margin, worst_case, design, front, scaling);
+/// The example with its lateral requirement replaced by `requirement`
+/// (TOML inline-table contents).
+fn with_lateral(requirement: &str) -> Problem {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(PROBLEM))
+        .expect("the shipped example is readable");
+    let stated = "lateral = { hurwitz = 0.01 }";
+    assert!(
+        text.contains(stated),
+        "the example states its lateral requirement"
+    );
+    let edited = text.replace(stated, &format!("lateral = {{ {requirement} }}"));
+    Problem::from_toml_str(&edited).expect("the edited example parses")
+}
+
+/// (f) The front under each kind of lateral requirement. Each answer is
+/// checked once: optimal, 30 points, energy falling with weight, and every
+/// point's lateral requirement proven.
+fn kinds(c: &mut Criterion) {
+    let mut group = solve_group(c, "front_kind");
+    group.sample_size(10);
+    for (label, requirement) in [
+        ("hurwitz", "hurwitz = 0.01"),
+        ("decay_rate", "decay_rate = 0.0025"),
+        ("damping", "damping = 0.003"),
+    ] {
+        let problem = with_lateral(requirement);
+        let settings = SolveSettings::for_problem(&problem);
+        let solution = solve(&problem, &settings);
+        assert_eq!(solution.status, Status::Optimal, "{label}");
+        assert_eq!(solution.points.len(), settings.points, "{label}");
+        for pair in solution.points.windows(2) {
+            assert!(pair[0].spin_energy > pair[1].spin_energy, "{label}");
+        }
+        for point in &solution.points {
+            assert!(
+                point.lateral.checks.iter().all(|c| c.proof().is_some()),
+                "{label}: W1 = {} not proven",
+                point.wheel_weight
+            );
+        }
+        group.bench_function(label, |b| b.iter(|| solve(&problem, black_box(&settings))));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, margin, worst_case, design, front, scaling, kinds);
 criterion_main!(benches);

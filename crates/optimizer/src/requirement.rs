@@ -123,6 +123,19 @@ impl Requirement {
         }
     }
 
+    /// The requirement moved inwards by the relative `slack` (a bound of 0
+    /// stays 0): what the solver sizes for, so that the design it places
+    /// meets the requirement itself by more than rounding, and its proof
+    /// does not have to resolve a margin of zero.
+    pub fn tightened(&self, slack: f64) -> Requirement {
+        let value = if self.kind.larger_is_better() {
+            self.value * (1.0 + slack)
+        } else {
+            self.value / (1.0 + slack)
+        };
+        Requirement { value, ..*self }
+    }
+
     /// `value` of a margin in this requirement's terms: `σ` (1/s) becomes
     /// `t½` for a `half_time` requirement; the others are as they are.
     pub fn express(&self, margin: f64) -> f64 {
@@ -177,6 +190,14 @@ impl ModeRequirements {
     /// Each requirement's region in the solver's units.
     pub fn regions(&self, scales: &Scales) -> Vec<Region> {
         self.list.iter().map(|r| r.region(scales)).collect()
+    }
+
+    /// Each requirement's region, [`Requirement::tightened`] by `slack`.
+    pub fn regions_within(&self, scales: &Scales, slack: f64) -> Vec<Region> {
+        self.list
+            .iter()
+            .map(|r| r.tightened(slack).region(scales))
+            .collect()
     }
 }
 
@@ -241,14 +262,20 @@ impl Region {
     pub fn conditions<T: Ring>(&self, quartic: &Quartic<T>) -> Conditions<T> {
         let k = T::from_f64;
         match *self {
+            // A requirement of 0 asks for asymptotic stability: the
+            // boundary itself fails.
             Region::Hurwitz { eta } => Conditions::from_slice(&regions::hurwitz_conditions(
                 &quartic.a,
                 quartic.delta3,
                 k(eta),
+                eta == 0.0,
             )),
-            Region::Decay { sigma } => {
-                Conditions::from_slice(&regions::decay_conditions(&quartic.a, k(sigma)))
-            }
+            Region::Decay { sigma } => Conditions::from_slice(&regions::decay_conditions(
+                &quartic.a,
+                quartic.delta3,
+                k(sigma),
+                sigma == 0.0,
+            )),
             Region::Sector { zeta } => Conditions::from_slice(&regions::damping_conditions(
                 &quartic.a,
                 quartic.delta3,

@@ -291,7 +291,10 @@ fn real_roots<const N: usize>(p: &SpinPoly<N>) -> ([f64; N], usize) {
         degree => {
             // Every root lies within Cauchy's bound 1 + max |ck/cd|.
             let lead = c[degree].abs();
-            let bound = 1.0 + c[..degree].iter().fold(0.0_f64, |m, x| m.max(x.abs() / lead));
+            let bound = 1.0
+                + c[..degree]
+                    .iter()
+                    .fold(0.0_f64, |m, x| m.max(x.abs() / lead));
             let mut coeffs = [0.0; MAX_DEGREE + 1];
             coeffs[..=degree].copy_from_slice(&c[..=degree]);
             let mut roots = [0.0; MAX_DEGREE];

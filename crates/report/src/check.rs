@@ -230,8 +230,9 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
                     format!("FAIL: {} {}", with_unit(p.value, r.kind.unit()), at(p))
                 }
                 Verdict::Unproven(p) => format!(
-                    "FAIL: not provable, the margin is within rounding of its bound \
-                     ({} {})",
+                    "FAIL: not proven, and not refuted either: the proof stopped \
+                     undecided (its box budget spent, or a margin within rounding \
+                     of its bound) near {} {}",
                     with_unit(p.value, r.kind.unit()),
                     at(p)
                 ),

@@ -8,9 +8,9 @@
 //! * Hurwitz margin `η ≥ c` ([`hurwitz_conditions`]): every `ai > 0` and
 //!   `Δ3 − c a1 a2 a3 ≥ 0`, with `Δ3 = a3(a1a2 − a0a3) − a1²a4` (Eq. 5).
 //!   Since `η = Δ3/(a1a2a3)`, this is `η ≥ c`. With every coefficient
-//!   strictly positive, `Δ3 ≥ 0` still confines the roots to the closed left
-//!   half-plane (at most one pair on the imaginary axis), which is why a
-//!   requirement of 0 accepts the boundary itself.
+//!   strictly positive, `Δ3 = 0` still puts a pair of roots on the
+//!   imaginary axis, so a requirement of 0 asks for `Δ3 > 0` (asymptotic
+//!   stability, Eq. 5) and the boundary itself fails.
 //! * Decay rate `σ` ([`decay_conditions`]): every root has `Re λ ≤ −σ`
 //!   exactly when `q(μ) = p(μ − σ)` has its roots in the closed left
 //!   half-plane: the same conditions on `q` ([`shift`]).
@@ -99,22 +99,30 @@ pub fn quartic_delta3<T: Ring>(a: &[T; 5]) -> T {
 }
 
 /// `η ≥ c` for a quartic whose `Δ3` is given: `a0 … a4 > 0` and
-/// `Δ3 − c a1 a2 a3 ≥ 0`.
+/// `Δ3 − c a1 a2 a3 ≥ 0`, or `> 0` when `strict`. A margin of 0 is asked
+/// for strictly: `Δ3 = 0` is a pair of roots on the imaginary axis, stable
+/// only in the sense of not growing, and Eq. (5) asks `Δ3 > 0`.
 ///
 /// `delta3` is passed in, not computed from `a`, so that a caller who
 /// knows it in factored form can keep exact zeros exact (a box whose
 /// `Cnβ = 0` has `Δ3 = 0` identically, and rounding must not turn that
 /// into a small negative number).
 #[inline]
-pub fn hurwitz_conditions<T: Ring>(a: &[T; 5], delta3: T, c: T) -> [Condition<T>; 6] {
+pub fn hurwitz_conditions<T: Ring>(a: &[T; 5], delta3: T, c: T, strict: bool) -> [Condition<T>; 6] {
     let [a0, a1, a2, a3, a4] = *a;
+    let margin = delta3 - c * a1 * a2 * a3;
+    let margin = if strict {
+        Condition::positive(margin)
+    } else {
+        Condition::non_negative(margin)
+    };
     [
         Condition::positive(a0),
         Condition::positive(a1),
         Condition::positive(a2),
         Condition::positive(a3),
         Condition::positive(a4),
-        Condition::non_negative(delta3 - c * a1 * a2 * a3).scaled_by(a1 * a2 * a3),
+        margin.scaled_by(a1 * a2 * a3),
     ]
 }
 
@@ -133,12 +141,48 @@ pub fn shift<T: Ring>(a: &[T; 5], sigma: T) -> [T; 5] {
     ]
 }
 
-/// Every root has `Re λ ≤ −σ`: the conditions of [`hurwitz_conditions`]
-/// at `c = 0` for `p(μ − σ)`.
+/// `Δ3` of the shifted quartic `p(μ − σ)`, as a polynomial in `σ` around
+/// `Δ3` of `p` itself (given, as in [`hurwitz_conditions`]):
+///
+/// `Δ3 + 2σ a1(4a0a4 − a1a3 − a2²) − 4σ²(4a0²a4 − a0a1a3 − a0a2² − 2a1²a2)
+///  − 8σ³ a1(4a0a2 + a1²) + 16σ⁴ a0(2a0a2 + 3a1²) − 96σ⁵ a0²a1 + 64σ⁶ a0³`.
+///
+/// For a lightly damped mode `Δ3` is a tiny difference of large products,
+/// and expanding it again from the shifted coefficients would bury a small
+/// decay rate's effect in that cancellation; written this way, with `Δ3`
+/// in factored form, the cancellation stays out, and what `σ` adds is a
+/// small correction.
 #[inline]
-pub fn decay_conditions<T: Ring>(a: &[T; 5], sigma: T) -> [Condition<T>; 6] {
+pub fn shifted_delta3<T: Ring>(a: &[T; 5], delta3: T, sigma: T) -> T {
+    let [a0, a1, a2, a3, a4] = *a;
+    let k = T::from_f64;
+    let c1 = k(2.0) * a1 * (k(4.0) * a0 * a4 - a1 * a3 - a2 * a2);
+    let c2 =
+        k(-4.0) * (k(4.0) * a0 * a0 * a4 - a0 * a1 * a3 - a0 * a2 * a2 - k(2.0) * a1 * a1 * a2);
+    let c3 = k(-8.0) * a1 * (k(4.0) * a0 * a2 + a1 * a1);
+    let c4 = k(16.0) * a0 * (k(2.0) * a0 * a2 + k(3.0) * a1 * a1);
+    let c5 = k(-96.0) * a0 * a0 * a1;
+    let c6 = k(64.0) * a0 * a0 * a0;
+    delta3 + sigma * (c1 + sigma * (c2 + sigma * (c3 + sigma * (c4 + sigma * (c5 + sigma * c6)))))
+}
+
+/// Every root has `Re λ ≤ −σ` (`< 0` when `σ = 0`): the conditions of
+/// [`hurwitz_conditions`] at `c = 0` for `p(μ − σ)`, its `Δ3` from
+/// [`shifted_delta3`].
+#[inline]
+pub fn decay_conditions<T: Ring>(
+    a: &[T; 5],
+    delta3: T,
+    sigma: T,
+    strict: bool,
+) -> [Condition<T>; 6] {
     let q = shift(a, sigma);
-    hurwitz_conditions(&q, quartic_delta3(&q), T::from_f64(0.0))
+    hurwitz_conditions(
+        &q,
+        shifted_delta3(a, delta3, sigma),
+        T::from_f64(0.0),
+        strict,
+    )
 }
 
 /// The resultant of `Re p(ρe^{jψ})` and `Im p(ρe^{jψ})/ρ` in `ρ`, with
@@ -353,8 +397,24 @@ mod tests {
             let a = quartic([(z1, w1), (z2, w2)]);
             let slowest = (z1 * w1).min(z2 * w2);
             prop_assume!((slowest - sigma).abs() > 1e-6);
-            let holds = decay_conditions(&a, sigma).iter().all(Condition::holds);
+            let holds = decay_conditions(&a, quartic_delta3(&a), sigma, sigma == 0.0)
+                .iter()
+                .all(Condition::holds);
             prop_assert_eq!(holds, slowest > sigma);
+        }
+    }
+
+    #[test]
+    fn the_shifted_delta3_is_delta3_of_the_shifted_quartic() {
+        for (a, sigma) in [
+            ([1.0, 2.0, 4.0, 2.0, 3.0], 0.3),
+            ([0.7, 1.3, 5.1, 0.9, 2.2], -0.8),
+            ([2.0, 0.01, 3.0, 0.02, 1.0], 1e-3),
+        ] {
+            let expanded = quartic_delta3(&shift(&a, sigma));
+            let around = shifted_delta3(&a, quartic_delta3(&a), sigma);
+            let size: f64 = a.iter().map(|x| x.abs()).sum::<f64>().powi(4);
+            assert!((expanded - around).abs() <= 1e-13 * size, "{a:?} {sigma}");
         }
     }
 
@@ -370,24 +430,29 @@ mod tests {
     }
 
     #[test]
-    fn hurwitz_conditions_accept_the_boundary_only_with_positive_coefficients() {
+    fn a_margin_of_zero_refuses_a_pair_on_the_imaginary_axis() {
         // (λ² + 1)(λ² + 2λ + 3): a pair on the imaginary axis, Δ3 = 0.
         let a = [1.0, 2.0, 4.0, 2.0, 3.0];
         assert_eq!(quartic_delta3(&a), 0.0);
+        let holds = |c: f64, strict: bool| {
+            hurwitz_conditions(&a, 0.0, c, strict)
+                .iter()
+                .all(Condition::holds)
+        };
+        assert!(!holds(0.0, true));
+        assert!(holds(0.0, false));
+        assert!(!holds(1e-9, false));
+        // Moved left, the same pair meets η > 0.
+        let left = shift(&a, -1e-3);
         assert!(
-            hurwitz_conditions(&a, 0.0, 0.0)
+            hurwitz_conditions(&left, quartic_delta3(&left), 0.0, true)
                 .iter()
                 .all(Condition::holds)
         );
-        assert!(
-            !hurwitz_conditions(&a, 0.0, 1e-9)
-                .iter()
-                .all(Condition::holds)
-        );
-        // λ⁴ + 1 has Δ3 = 0 too but zero coefficients: refused.
+        // λ⁴ + 1 has Δ3 = 0 too but zero coefficients: refused either way.
         let b = [1.0, 0.0, 0.0, 0.0, 1.0];
         assert!(
-            !hurwitz_conditions(&b, quartic_delta3(&b), 0.0)
+            !hurwitz_conditions(&b, quartic_delta3(&b), 0.0, false)
                 .iter()
                 .all(Condition::holds)
         );

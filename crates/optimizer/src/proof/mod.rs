@@ -286,8 +286,8 @@ impl Prover {
                     other => (other, used),
                 }
             }
-            // The shifted quartic's conditions are cheaper to enclose than
-            // its roots.
+            // The shifted quartic's conditions, around the factored Δ3,
+            // are cheaper to enclose than its roots, and as sharp.
             Region::Decay { .. } => {
                 let mut test = ConditionTest::new(&source, *region);
                 run(&mut test, whole, budget)

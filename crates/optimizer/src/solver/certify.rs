@@ -18,11 +18,17 @@ use super::solution::{
 /// How close to its bound a worst case must be to count as active.
 const ACTIVE_TOLERANCE: f64 = 1e-7;
 
-/// Relative steps below a sampled worst case at which a proof is tried,
-/// tightest first, before falling back to the requirement itself.
-const BOUND_STEPS: [f64; 2] = [1e-10, 1e-6];
+/// Steps below a sampled worst case `v` at which a proof is tried, tightest
+/// first, before falling back to the requirement itself: relative to `|v|`,
+/// and absolute ones for a `v` so small (a margin near 0) that relative
+/// steps fall below rounding. A proof that fails for rounding alone fails
+/// on its first box or two, so the ladder costs little where it climbs.
+const RELATIVE_STEPS: [f64; 5] = [1e-10, 1e-9, 1e-8, 1e-7, 1e-6];
+const ABSOLUTE_STEPS: [f64; 3] = [1e-14, 1e-13, 1e-12];
 /// Boxes each of those tighter proofs may take: they only sharpen the
 /// reported bound, so they give up sooner than a proof of the requirement.
+/// One that spends them all is not rounding-limited, and the ladder jumps
+/// to its last step.
 const TIGHT_BUDGET: u64 = 2_000;
 
 /// A design proven on the whole envelope, or where it fails (`Some((δ, l))`)
@@ -91,13 +97,17 @@ impl Sizing<'_> {
         }
         let mut tries: Vec<f64> = Vec::new();
         if sampled.value.is_finite() {
-            for step in BOUND_STEPS {
+            let size = sampled.value.abs();
+            let mut steps: Vec<f64> = RELATIVE_STEPS.iter().map(|r| r * size).collect();
+            steps.extend(ABSOLUTE_STEPS.iter().filter(|&&a| a > RELATIVE_STEPS[0] * size));
+            steps.sort_by(f64::total_cmp);
+            for step in steps {
                 let bound = if requirement.kind.larger_is_better() {
-                    sampled.value - step * sampled.value.abs()
+                    sampled.value - step
                 } else {
-                    sampled.value + step * sampled.value.abs()
+                    sampled.value + step
                 };
-                if requirement.met_by(bound) {
+                if requirement.met_by(bound) && tries.last() != Some(&bound) {
                     tries.push(bound);
                 }
             }
@@ -106,7 +116,9 @@ impl Sizing<'_> {
         tries.push(requirement.value);
         let mut boxes = 0;
         let mut last = None;
-        for (k, bound) in tries.into_iter().enumerate() {
+        let mut k = 0;
+        while k < tries.len() {
+            let bound = tries[k];
             // A bound on t½ is proven as one on σ = ln 2/t½, rounded up.
             let region = Requirement {
                 kind: requirement.kind,
@@ -129,14 +141,20 @@ impl Sizing<'_> {
                 }));
             }
             last = Some(report.outcome);
+            k = match report.outcome {
+                // Lower than sampled somewhere: only the requirement is left.
+                Outcome::Refuted { .. } => tight,
+                // Not rounding: the budget ran out. The loosest step next.
+                Outcome::Undecided { .. } if k + 1 < tight && report.boxes >= TIGHT_BUDGET => {
+                    tight - 1
+                }
+                _ => k + 1,
+            };
         }
+        // `margin` is in the requirement's own terms already (t½ for a
+        // half time).
         let at = |drag_to_weight, cable_length| EnvelopePoint {
-            value: requirement.express(margins.margin(
-                mode,
-                requirement.kind,
-                drag_to_weight,
-                cable_length,
-            )),
+            value: margins.margin(mode, requirement.kind, drag_to_weight, cable_length),
             drag_to_weight,
             cable_length,
         };

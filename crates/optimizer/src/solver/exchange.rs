@@ -26,7 +26,7 @@ pub(crate) enum Check {
     Holds(Box<FrontPoint>),
     /// It fails somewhere; the points where it does were learned.
     Learned,
-    /// A proof could neither succeed nor fail (a margin within rounding of
+    /// A proof could neither succeed nor fail (its budget spent, or a margin within rounding of
     /// its requirement): the candidate cannot be certified.
     Unprovable,
 }

@@ -26,6 +26,13 @@ pub struct SolveSettings {
     /// energy) over the cheapest spin, so that proofs hold despite
     /// rounding; in `(0, 1e-9]`.
     pub spin_slack: f64,
+    /// How far inside each requirement designs are sized, relative to the
+    /// requirement's value (a bound of 0 stays 0): the design then meets
+    /// the requirement itself by a margin a proof can resolve, even where
+    /// a spin window closes (there the margin is flat in spin, and a
+    /// relative spin slack alone leaves it within rounding of its bound);
+    /// in `(0, 1e-6]`. Proofs are of the requirement as given.
+    pub requirement_slack: f64,
 }
 
 impl Default for SolveSettings {
@@ -37,6 +44,7 @@ impl Default for SolveSettings {
             optimality_gap: 1e-6,
             weight_tolerance: 1e-10,
             spin_slack: 1e-9,
+            requirement_slack: 1e-9,
         }
     }
 }
@@ -121,6 +129,13 @@ impl SolveSettings {
                 "a number in (0, 1e-9]",
             );
         }
+        if !(self.requirement_slack > 0.0 && self.requirement_slack <= 1e-6) {
+            return error(
+                "requirement_slack",
+                self.requirement_slack.to_string(),
+                "a number in (0, 1e-6]",
+            );
+        }
         Ok(())
     }
 }
@@ -143,6 +158,10 @@ mod tests {
             },
             SolveSettings {
                 spin_slack: 1e-6,
+                ..SolveSettings::default()
+            },
+            SolveSettings {
+                requirement_slack: 0.0,
                 ..SolveSettings::default()
             },
             SolveSettings {

@@ -82,8 +82,13 @@ impl<'a> Sizing<'a> {
         let scales = Scales::natural(system);
         let aero = AeroConstants::new(system, &scales);
         let env = &problem.envelope;
-        let lateral = problem.stability.lateral.regions(&scales);
-        let longitudinal = problem.stability.longitudinal.regions(&scales);
+        // Sized a little inside each requirement; proven against it.
+        let slack = settings.requirement_slack;
+        let lateral = problem.stability.lateral.regions_within(&scales, slack);
+        let longitudinal = problem
+            .stability
+            .longitudinal
+            .regions_within(&scales, slack);
         let a = &system.aero;
         // With Cnβ > 0 and −CYβ > CD, the lateral Hurwitz condition divided
         // by C' decreases in C' at fixed spin, so the spins meeting it

@@ -67,8 +67,9 @@ pub enum Verdict {
     /// It fails: the margin, in the requirement's terms, is beyond its bound
     /// at this point (found by sampling or as a proof's counterexample).
     Fails(EnvelopePoint),
-    /// The margin is within rounding of its bound near this point, so
-    /// neither a proof nor a counterexample could be found: not met.
+    /// Neither a proof nor a counterexample could be found (the proof's box
+    /// budget ran out, or the margin is within rounding of its bound) near
+    /// this point: not met.
     Unproven(EnvelopePoint),
 }
 
