@@ -152,14 +152,24 @@ struct Case {
 impl Case {
     /// The shipped example with these requirements and other edits.
     fn new(lateral: &[Written], longitudinal: &[Written], other: &[(&str, String)]) -> Case {
+        Case::try_new(lateral, longitudinal, other)
+            .unwrap_or_else(|(_, error)| panic!("the edited example parses: {error}"))
+    }
+
+    /// The same, or the file's text and why the problem file is refused.
+    fn try_new(
+        lateral: &[Written],
+        longitudinal: &[Written],
+        other: &[(&str, String)],
+    ) -> Result<Case, (String, String)> {
         let mut edits = vec![
             ("lateral", table(lateral)),
             ("longitudinal", table(longitudinal)),
         ];
         edits.extend(other.iter().cloned());
         let text = edited(&edits);
-        let problem = Problem::from_toml_str(&text).expect("the edited example parses");
-        Case {
+        let problem = Problem::from_toml_str(&text).map_err(|e| (text.clone(), e.to_string()))?;
+        Ok(Case {
             text,
             problem,
             lateral: lateral.iter().copied().map(Need::from_written).collect(),
@@ -168,7 +178,7 @@ impl Case {
                 .copied()
                 .map(Need::from_written)
                 .collect(),
-        }
+        })
     }
 
     fn needs(&self, mode: Mode) -> &[Need] {
@@ -527,13 +537,6 @@ fn least(merit: impl Fn(f64) -> f64, from: f64, max: f64) -> Option<f64> {
             }
         }
     }
-    // The merit still rising at the last step: a window could end there.
-    let n = xs.len();
-    if n >= 2 && values[n - 1] > values[n - 2] {
-        if let Some(y) = peak_at_or_above_zero(&merit, xs[n - 2], xs[n - 1]) {
-            return Some(bisect(xs[n - 2], y));
-        }
-    }
     None
 }
 
@@ -697,10 +700,11 @@ fn assert_meets_everywhere(case: &Case, points: &[FrontPoint], label: &str) {
 ///   at a corner); twice that is allowed.
 /// * **Not below it.** The solver's design meets the requirements at
 ///   every grid station (checked by [`assert_meets_everywhere`]), so its
-///   energy is at least the least energy on the grid at its own radius,
-///   and at least the brute force's up to the radius search's accuracy:
-///   a bracket of 1e-10 of the radius (ends exact), with spins bisected to
-///   1e-12, 1e-9 of the energy is ample.
+///   energy is at least the least energy on the grid at its own radius
+///   (spins bisected to 1e-12). It is at least the brute force's too, as
+///   far as the scan of 25 radii brackets the best one: refined to a
+///   bracket of 1e-10 of the radius (its ends exact), 1e-9 of the energy
+///   is ample.
 fn assert_front_matches_brute_force(case: &Case, solution: &Solution, label: &str) {
     let grid = Grid::new(&case.problem, SEARCH_GRID);
     let points = &solution.points;
@@ -819,6 +823,49 @@ fn a_damping_front_is_the_brute_force_optimum() {
     assert_front_of(&[("damping", 0.003)]);
 }
 
+/// Near the best worst-case damping ratio or decay rate any wheel reaches
+/// (0.00371 and 0.00302 1/s, as the diagnoses of unreachable ones say),
+/// the spins meeting the requirement form a narrow window that closes
+/// from both ends as the wheel gets lighter: the lightest wheel is where
+/// it closes, not at the tip-speed limit.
+const NEAR_THE_BEST: [Written; 2] = [("damping", 0.0036), ("decay_rate", 0.0029)];
+
+/// Just below the best any wheel reaches.
+const JUST_BELOW_THE_BEST: [Written; 2] = [("damping", 0.0037), ("decay_rate", 0.003)];
+
+#[test]
+#[ignore = "bug: solve's lightest misses small fast wheels: damping 0.0036 gives 1758 lbf, check proves 1600 lbf (r 0.5 ft, 569.74 rad/s)"]
+fn nothing_lighter_meets_a_requirement_near_the_best_reachable() {
+    for lateral in NEAR_THE_BEST {
+        let label = table(&[lateral]);
+        let case = Case::new(&[lateral], LONGITUDINAL, &[]);
+        let solution = optimal(&case, &label);
+        assert_meets_everywhere(&case, &solution.points, &label);
+        assert_nothing_lighter(&case, &solution, &label);
+    }
+}
+
+#[test]
+#[ignore = "bug: lateral { damping = 0.0037 } and { decay_rate = 0.003 } called infeasible; check proves the diagnosis' own wheel"]
+fn a_requirement_just_below_the_best_reachable_is_met() {
+    for lateral in JUST_BELOW_THE_BEST {
+        let label = table(&[lateral]);
+        let case = Case::new(&[lateral], LONGITUDINAL, &[]);
+        let solution = case.solved();
+        if let Status::Infeasible(d) = &solution.status {
+            let at = Grid::new(&case.problem, CHECK_GRID).stations;
+            let mass = case.problem.system.mass(&d.best_wheel);
+            let excess = worst_excess(&case.lateral, Mode::Lateral, &mass, &at);
+            panic!(
+                "{label} called infeasible, yet the diagnosis' own wheel {:?} meets it at every station of a {CHECK_GRID:?} grid, by {:e} at least",
+                d.best_wheel, excess[0].0
+            );
+        }
+        assert_meets_everywhere(&case, &solution.points, &label);
+        assert_front_matches_brute_force(&case, &solution, &label);
+    }
+}
+
 // ---------------------------------------------------------------------------
 // 2. Combined requirements
 
@@ -881,7 +928,7 @@ fn hurwitz_and_damping_together_on_the_lateral_mode() {
 }
 
 #[test]
-#[ignore = "bug: solve's lightest wheel for lateral { hurwitz = 0.01, damping = 0.003 } is 1249 lbf; check proves 1100 lbf"]
+#[ignore = "bug: solve's lightest for lateral { hurwitz = 0.01, damping = 0.003 } is 1249 lbf; check proves 1100 lbf (r 0.9 ft, 288.11 rad/s)"]
 fn nothing_lighter_meets_hurwitz_and_damping_together() {
     let case = Case::new(HURWITZ_AND_DAMPING, LONGITUDINAL, &[]);
     let solution = optimal(&case, "lateral η and ζ");
@@ -951,7 +998,10 @@ fn a_decay_rate_requirement_resizes_the_design_eta_accepts_as_a4_goes_to_zero() 
     for p in &accepted.points {
         let mass = eta_only.problem.system.mass(&p.wheel);
         let eta_worst = worst(Need::Hurwitz(0.0), Mode::Lateral, &mass, &at);
-        let sigma_worst = worst(Need::Decay(0.0), Mode::Lateral, &mass, &at);
+        let (sigma_worst, delta, _) =
+            worst_excess(&[Need::Decay(0.0)], Mode::Lateral, &mass, &at)[0];
+        // Where −Nv U0 = −qS b Cnβ, which grows with q ∝ δ, is largest.
+        assert_eq!(delta, eta_only.problem.envelope.drag_to_weight.hi);
         eprintln!(
             "η design W1 {}: worst η {eta_worst}, worst σ {sigma_worst:e} 1/s",
             p.wheel_weight
@@ -975,7 +1025,12 @@ fn a_decay_rate_requirement_resizes_the_design_eta_accepts_as_a4_goes_to_zero() 
             "--out",
             dir.to_str().unwrap(),
         ]);
-        assert_eq!(out.status.code(), Some(1), "{}", common::stdout(&out));
+        let said = common::stdout(&out);
+        assert_eq!(out.status.code(), Some(1), "{said}");
+        assert!(
+            said.contains("decay_rate") && said.contains("FAIL"),
+            "{said}"
+        );
         // … and the solver resizes it: a faster, costlier wheel of the
         // same weight that decays at σ; or, where the η design already
         // runs at the tip-speed limit (the lightest), none of that weight.
@@ -1242,8 +1297,13 @@ const SCALES: [f64; 7] = [1e-6, 1e-3, 1.0, 1e3, 1e6, 1e9, 1e12];
 const WEIGHT: f64 = 10_000.0;
 const AIR_DENSITY: f64 = 0.002377;
 
-fn scaled(lateral: &[Written], weight: f64, air_density: f64) -> Case {
-    Case::new(
+/// The example with its weight and air density set.
+fn scaled_or_refused(
+    lateral: &[Written],
+    weight: f64,
+    air_density: f64,
+) -> Result<Case, (String, String)> {
+    Case::try_new(
         lateral,
         LONGITUDINAL,
         &[
@@ -1251,6 +1311,12 @@ fn scaled(lateral: &[Written], weight: f64, air_density: f64) -> Case {
             ("air_density", format!("{air_density:e}")),
         ],
     )
+}
+
+fn scaled(lateral: &[Written], weight: f64, air_density: f64) -> Case {
+    scaled_or_refused(lateral, weight, air_density).unwrap_or_else(|(_, error)| {
+        panic!("weight {weight:e}, air density {air_density:e}: {error}")
+    })
 }
 
 #[test]
@@ -1344,35 +1410,46 @@ fn fronts_of_every_kind_are_the_same_when_weight_and_air_density_scale_together(
 }
 
 /// Beyond 1e-6…1e12 (1e-50 and 1e40 lbf, as the issue tried): the same
-/// fractions again, or a refusal with exit 2 that names the key.
+/// fractions again, or a refusal with exit 2 that names the key. Held to
+/// a Hurwitz margin the weight alone scales; held to a damping ratio, the
+/// air density with it.
 #[test]
 fn extreme_weights_give_the_same_fractions_or_are_refused() {
-    let reference = scaled(&[("hurwitz", 0.01)], WEIGHT, AIR_DENSITY).solved();
     let dir = common::scratch("extreme-weights");
-    for weight in [1e-50, 1e40] {
-        let k = weight / WEIGHT;
-        let text = edited(&[("weight", format!("{weight:e}"))]);
-        match Problem::from_toml_str(&text) {
-            Ok(problem) => {
-                let solution =
-                    solve(&problem, &settings(&problem), &|_, _| {}).expect("solver starts");
-                assert_same_front(&reference, &solution, k, &format!("weight {weight:e} lbf"));
-            }
-            Err(error) => {
-                let file = dir.join("extreme.toml");
-                std::fs::write(&file, &text).unwrap();
-                let out = common::run(&[
-                    "solve",
-                    file.to_str().unwrap(),
-                    "--out",
-                    dir.to_str().unwrap(),
-                ]);
-                assert_eq!(out.status.code(), Some(2), "{error}");
-                assert!(
-                    common::stderr(&out).contains("load.weight"),
-                    "{}",
-                    common::stderr(&out)
-                );
+    for (lateral, density_too) in [
+        (&[("hurwitz", 0.01)][..], false),
+        (&[("damping", 0.003)][..], true),
+    ] {
+        let reference = scaled(lateral, WEIGHT, AIR_DENSITY).solved();
+        for weight in [1e-50, 1e40] {
+            let k = weight / WEIGHT;
+            let rho = if density_too {
+                AIR_DENSITY * k
+            } else {
+                AIR_DENSITY
+            };
+            let label = format!(
+                "{}, weight {weight:e} lbf, air density {rho:e}",
+                table(lateral)
+            );
+            match scaled_or_refused(lateral, weight, rho) {
+                Ok(case) => assert_same_front(&reference, &case.solved(), k, &label),
+                Err((text, _)) => {
+                    let file = dir.join("extreme.toml");
+                    std::fs::write(&file, &text).unwrap();
+                    let out = common::run(&[
+                        "solve",
+                        file.to_str().unwrap(),
+                        "--out",
+                        dir.to_str().unwrap(),
+                    ]);
+                    let said = common::stderr(&out);
+                    assert_eq!(out.status.code(), Some(2), "{label}: {said}");
+                    assert!(
+                        said.contains("load.weight") || said.contains("aero.air_density"),
+                        "{label}: {said}"
+                    );
+                }
             }
         }
     }
