@@ -99,7 +99,11 @@ impl Sizing<'_> {
         if sampled.value.is_finite() {
             let size = sampled.value.abs();
             let mut steps: Vec<f64> = RELATIVE_STEPS.iter().map(|r| r * size).collect();
-            steps.extend(ABSOLUTE_STEPS.iter().filter(|&&a| a > RELATIVE_STEPS[0] * size));
+            steps.extend(
+                ABSOLUTE_STEPS
+                    .iter()
+                    .filter(|&&a| a > RELATIVE_STEPS[0] * size),
+            );
             steps.sort_by(f64::total_cmp);
             for step in steps {
                 let bound = if requirement.kind.larger_is_better() {
