@@ -195,8 +195,21 @@ impl Problem {
     /// assert!(error.to_string().starts_with("wheel.max_tip_sped: unknown key"));
     /// ```
     pub fn from_toml_str(text: &str) -> Result<Problem, ProblemError> {
-        let table: Table = text.parse().map_err(|error| syntax_error(text, &error))?;
-        let root = Section::new(String::new(), &table, TOP_KEYS)?;
+        Problem::read_table(&parse_table(text)?, || sha256_hex(text.as_bytes()))
+    }
+
+    /// Validates a problem file already parsed as TOML (a study edits the
+    /// parsed base problem per case, then reads it as a problem file). Its
+    /// [`Problem::sha256`] is that of the table written out as TOML, the
+    /// file it stands for.
+    pub fn from_table(table: &Table) -> Result<Problem, ProblemError> {
+        Problem::read_table(table, || sha256_hex(table.to_string().as_bytes()))
+    }
+
+    /// Reads `table`; `sha256` gives the hash of the text it came from,
+    /// worked out only when the table is valid.
+    fn read_table(table: &Table, sha256: impl FnOnce() -> String) -> Result<Problem, ProblemError> {
+        let root = Section::new(String::new(), table, TOP_KEYS)?;
         let name = read_name(&root.required("name")?)?;
         let units = root
             .required("units")?
@@ -225,7 +238,7 @@ impl Problem {
             front,
             drive,
             airspeed,
-            sha256: sha256_hex(text.as_bytes()),
+            sha256: sha256(),
         })
     }
 
@@ -244,22 +257,46 @@ impl Problem {
     /// with the limit of [`Problem::from_file`]; `name` stands for it in
     /// messages.
     pub fn from_reader(reader: impl Read, name: &Path) -> Result<Problem, ProblemError> {
-        let mut bytes = Vec::new();
-        reader
-            .take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|source| ProblemError::Io {
-                path: name.to_owned(),
-                source,
-            })?;
-        if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(ProblemError::TooLarge {
-                path: name.to_owned(),
-                limit: MAX_FILE_BYTES,
-            });
-        }
-        Problem::from_toml_str(&utf8(&bytes)?)
+        Problem::from_toml_str(&read_limited(reader, name)?)
     }
+}
+
+/// A problem file's text (or a study file's): at most [`MAX_FILE_BYTES`]
+/// are read, a longer file is refused without reading the rest, and
+/// invalid UTF-8 is a syntax error at its place; a read error names the
+/// file.
+pub fn read_text(path: &Path) -> Result<String, ProblemError> {
+    let file = std::fs::File::open(path).map_err(|source| ProblemError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    read_limited(file, path)
+}
+
+/// The text of `reader`, read as [`read_text`] reads a file; `name` stands
+/// for it in messages.
+fn read_limited(reader: impl Read, name: &Path) -> Result<String, ProblemError> {
+    let mut bytes = Vec::new();
+    reader
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|source| ProblemError::Io {
+            path: name.to_owned(),
+            source,
+        })?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(ProblemError::TooLarge {
+            path: name.to_owned(),
+            limit: MAX_FILE_BYTES,
+        });
+    }
+    utf8(&bytes)
+}
+
+/// A problem file's text as TOML, before its keys are read; bad TOML is a
+/// syntax error at its line and column.
+pub fn parse_table(text: &str) -> Result<Table, ProblemError> {
+    text.parse().map_err(|error| syntax_error(text, &error))
 }
 
 /// SHA-256 of `bytes` as 64 lowercase hexadecimal digits.
