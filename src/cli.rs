@@ -51,6 +51,11 @@ pub enum Command {
     /// rate 1°/s), integrated exactly from Eqs. (1)-(2), with the wheel and
     /// without; writes simulate.csv and simulate.svg.
     Simulate(SimulateArgs),
+    /// A trade study: a base problem swept along axes (dotted keys of the
+    /// problem file), each case's lightest feasible wheel; writes
+    /// study.csv, study.svg and study.json (shard-K-of-N.csv and .json
+    /// for a shard). `study merge` joins shards. See docs/study.md.
+    Study(StudyArgs),
 }
 
 /// A wheel design given on the command line. Negative numbers parse, so
@@ -278,4 +283,52 @@ pub struct SimulateArgs {
     /// Folder for simulate.csv and simulate.svg [default: out/<problem file stem>].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// `study`.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct StudyArgs {
+    /// `study merge`.
+    #[command(subcommand)]
+    pub command: Option<StudyCommand>,
+    /// The study file (TOML; see docs/study.md).
+    #[arg(required = true)]
+    pub study: Option<PathBuf>,
+    /// Folder for the study's files and its progress record [default: out/<study file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Run only shard K of N (0 <= K < N): the cases i with i mod N = K
+    /// [default: from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT, else the whole study].
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Worker threads, at most 4 × the available cores [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress bar and no summary; errors still print.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// What `study` can do besides running one.
+#[derive(Debug, Subcommand)]
+pub enum StudyCommand {
+    /// Join the shards (shard-K-of-N.csv and .json) found in the folders
+    /// into the study's study.csv, study.svg and study.json, checking that
+    /// they are shards of one study and hold every case once.
+    Merge(MergeArgs),
+}
+
+/// `study merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Folders holding shard outputs.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Folder for the merged study.csv, study.svg and study.json.
+    #[arg(long, value_name = "DIR", required = true)]
+    pub out: PathBuf,
+    /// No summary; errors still print.
+    #[arg(long)]
+    pub quiet: bool,
 }

@@ -8,6 +8,7 @@ mod progress;
 mod select;
 mod simulate;
 mod solve;
+mod study;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -71,6 +72,7 @@ pub fn run(cli: Cli) -> Result<Outcome> {
         Command::Curves(args) => curves::run(args),
         Command::Modes(args) => modes::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Study(args) => study::run(args),
     }
 }
 

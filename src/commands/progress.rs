@@ -11,6 +11,9 @@ const TEMPLATE: &str =
 /// The solver counts two steps per front point: its design, then its
 /// certificate (the proofs over the envelope).
 const MESSAGE: &str = "solving (2 steps per front point: its design, then its proof)";
+/// A study's bar counts cases.
+const CASES_TEMPLATE: &str =
+    "{spinner} {msg}: {pos}/{len} cases [{bar:30}] {elapsed} elapsed, {per_sec}, about {eta} left";
 
 /// A progress bar on stderr that appears only once a run has lasted about
 /// a second, and never with `--quiet` or when stderr is not a terminal.
@@ -23,13 +26,22 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
+        Progress::styled(quiet, MESSAGE, TEMPLATE)
+    }
+
+    /// The bar of a study: cases done, their rate and the time left.
+    pub fn cases(quiet: bool) -> Self {
+        Progress::styled(quiet, "study", CASES_TEMPLATE)
+    }
+
+    fn styled(quiet: bool, message: &'static str, template: &str) -> Self {
         let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
         bar.set_style(
-            ProgressStyle::with_template(TEMPLATE)
+            ProgressStyle::with_template(template)
                 .expect("static template")
                 .progress_chars("=> "),
         );
-        bar.set_message(MESSAGE);
+        bar.set_message(message);
         Progress {
             bar,
             started: Instant::now(),

@@ -23,27 +23,34 @@ pub fn max_threads() -> usize {
     THREADS_PER_CORE * std::thread::available_parallelism().map_or(1, usize::from)
 }
 
+/// Starts `--threads` worker threads, if given, checked against
+/// [`max_threads`].
+pub(crate) fn start_threads(threads: Option<i128>) -> Result<()> {
+    let Some(threads) = threads else {
+        return Ok(());
+    };
+    let most = max_threads();
+    let Ok(threads) = count_in_range("--threads", threads, 1, most) else {
+        let cores = most / THREADS_PER_CORE;
+        bail!(
+            "--threads: {threads} is out of range; expected an integer in [1, {most}] \
+             ({THREADS_PER_CORE} × the {cores} available {})",
+            if cores == 1 { "core" } else { "cores" }
+        );
+    };
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build_global()
+        .context("--threads: cannot start the worker threads")
+}
+
 pub fn run(args: SolveArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
     let mut settings = SolveSettings::for_problem(&problem);
     if let Some(points) = args.points {
         settings.points = points_in_range(points, MIN_FRONT_POINTS, MAX_FRONT_POINTS)?;
     }
-    if let Some(threads) = args.threads {
-        let most = max_threads();
-        let Ok(threads) = count_in_range("--threads", threads, 1, most) else {
-            let cores = most / THREADS_PER_CORE;
-            bail!(
-                "--threads: {threads} is out of range; expected an integer in [1, {most}] \
-                 ({THREADS_PER_CORE} × the {cores} available {})",
-                if cores == 1 { "core" } else { "cores" }
-            );
-        };
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build_global()
-            .context("--threads: cannot start the worker threads")?;
-    }
+    start_threads(args.threads)?;
     let dir = out_dir(&args.out, &args.problem);
     if let Some(spec) = &problem.drive {
         return drive(&problem, spec, settings.points, &dir, args.quiet);

@@ -58,6 +58,7 @@ pub mod plot;
 pub mod run;
 pub mod select;
 pub mod simulate;
+pub mod study;
 pub mod table;
 mod text;
 
