@@ -167,7 +167,7 @@ pub fn study_csv<'a>(header: &'a str, rows: impl IntoIterator<Item = &'a str>) -
     csv
 }
 
-/// Panels drawn at most: the first this many axis columns.
+/// Panels drawn at most: the first this many axis columns that vary.
 const MAX_PANELS: usize = 12;
 const PANEL_SIZE: (u32, u32) = (480, 360);
 const FEASIBLE_COLOR: RGBColor = RGBColor(31, 119, 180);
@@ -263,11 +263,15 @@ fn study_svg(title: &str, csv: &[u8]) -> Result<String, ReportError> {
     let status = find("status")?;
     let weight = find("lightest_wheel_weight")?;
     let weight_name = header[weight].clone();
-    let columns: Vec<Column> = (1..status.min(MAX_PANELS + 1))
-        .map(|i| {
+    // A column that holds one value throughout (the fixed end of a
+    // range-valued key) has nothing to show.
+    let columns: Vec<Column> = (1..status)
+        .filter_map(|i| {
             let cells: Vec<&str> = records.iter().map(|r| &r[i]).collect();
-            Column::new(&header[i], &cells)
+            let varies = cells.iter().any(|cell| *cell != cells[0]);
+            (varies || status == 2).then(|| Column::new(&header[i], &cells))
         })
+        .take(MAX_PANELS)
         .collect();
     let weights: Vec<Option<f64>> = records
         .iter()
