@@ -84,10 +84,8 @@ fn title(study: &Path) -> String {
 }
 
 fn commit(dir: &Path, files: Vec<(String, Vec<u8>)>, quiet: bool) -> Result<Outcome> {
-    let files: Vec<(&str, Vec<u8>)> = files
-        .iter()
-        .map(|(name, bytes)| (name.as_str(), bytes.clone()))
-        .collect();
+    let (names, contents): (Vec<String>, Vec<Vec<u8>>) = files.into_iter().unzip();
+    let files = names.iter().map(String::as_str).zip(contents).collect();
     let written = write_outputs(dir, files)?;
     if !quiet {
         for path in &written {

@@ -50,9 +50,18 @@ impl Range {
         }
     }
 
-    /// The `i`-th of its `steps` values.
+    /// The `i`-th of its `steps` values. A linear step is a weighted mean
+    /// of the ends, which keeps round grids round (0.005 to 0.02 in 4
+    /// steps gives 0.01, where `from + (to − from)·t` gives
+    /// 0.009999999999999998).
     fn step(&self, i: usize, steps: usize) -> f64 {
-        self.at(i as f64 / (steps - 1) as f64)
+        let last = (steps - 1) as f64;
+        match self.scale {
+            Scale::Linear if i + 1 < steps => {
+                (self.from * (last - i as f64) + self.to * i as f64) / last
+            }
+            _ => self.at(i as f64 / last),
+        }
     }
 }
 
@@ -290,6 +299,9 @@ mod tests {
             .map(|i| linear.value(i).as_float().unwrap())
             .collect();
         assert_eq!(values, [1.0, 1.25, 1.5, 1.75, 2.0]);
+        let round = axis("{ from = 0.005, to = 0.02, steps = 4 }").unwrap();
+        let values: Vec<f64> = (0..4).map(|i| round.value(i).as_float().unwrap()).collect();
+        assert_eq!(values, [0.005, 0.01, 0.015, 0.02]);
         let log = axis("{ from = 5000.0, to = 20000.0, steps = 3, scale = \"log\" }").unwrap();
         assert_eq!(log.value(0).as_float(), Some(5000.0));
         assert_eq!(log.value(2).as_float(), Some(20000.0));
