@@ -362,3 +362,22 @@ fn merge_refuses_foreign_missing_and_duplicated_shards() {
         assert!(!dir.join("merged").exists());
     }
 }
+
+#[test]
+fn a_second_run_of_the_same_shard_is_refused_while_the_first_holds_its_record() {
+    let dir = study_folder("locked", STUDY);
+    assert!(study(&dir, "out", &[]).status.success());
+    let manifest: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("out"), "study.json")).unwrap();
+    let hash = manifest["study_sha256"].as_str().unwrap();
+    let record = dir.join("out").join(format!("study-{}.progress", &hash[..16]));
+    let before = std::fs::read(&record).unwrap();
+    let held = std::fs::File::open(&record).unwrap();
+    rustix::fs::flock(&held, rustix::fs::FlockOperation::LockExclusive).unwrap();
+    let out = study(&dir, "out", &[]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("another `slungwheel study` is running shard 0/1"), "{}", stderr(&out));
+    assert_eq!(std::fs::read(&record).unwrap(), before);
+    drop(held);
+    assert!(study(&dir, "out", &[]).status.success());
+}
