@@ -51,7 +51,10 @@ fn bench(c: &mut Criterion) {
     let (mut record, done) = Progress::open(dir.path(), &study, Shard::WHOLE).unwrap();
     let rows = run_shard(&study, Shard::WHOLE, done, &mut record, &render, &|_, _| {}).unwrap();
     assert_eq!(rows.len() as u64, CASES);
-    let feasible = rows.values().filter(|row| row.contains(",feasible,")).count();
+    let feasible = rows
+        .values()
+        .filter(|row| row.contains(",feasible,"))
+        .count();
     assert!(feasible > 150, "{feasible} of {CASES} feasible");
 
     group.bench_function("run_200", |b| {
@@ -63,9 +66,8 @@ fn bench(c: &mut Criterion) {
             },
             |(dir, mut record, done)| {
                 study.validate_cases().unwrap();
-                let rows =
-                    run_shard(&study, Shard::WHOLE, done, &mut record, &render, &|_, _| {})
-                        .unwrap();
+                let rows = run_shard(&study, Shard::WHOLE, done, &mut record, &render, &|_, _| {})
+                    .unwrap();
                 (dir, black_box(rows))
             },
             BatchSize::PerIteration,
@@ -76,7 +78,9 @@ fn bench(c: &mut Criterion) {
         .num_threads(1)
         .build()
         .unwrap();
-    let problems: Vec<_> = (0..CASES).map(|case| study.problem(case).unwrap()).collect();
+    let problems: Vec<_> = (0..CASES)
+        .map(|case| study.problem(case).unwrap())
+        .collect();
     group.bench_function("solve_one_thread_200", |b| {
         b.iter(|| {
             one_thread.install(|| {

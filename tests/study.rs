@@ -63,7 +63,11 @@ fn records(csv: &str) -> Vec<Vec<(String, String)>> {
         .records()
         .map(|r| {
             let r = r.unwrap();
-            header.iter().cloned().zip(r.iter().map(String::from)).collect()
+            header
+                .iter()
+                .cloned()
+                .zip(r.iter().map(String::from))
+                .collect()
         })
         .collect()
 }
@@ -221,13 +225,22 @@ fn a_killed_study_resumes_to_the_same_bytes() {
     .output()
     .unwrap();
     assert_eq!(second.status.code(), None);
-    assert!(stderr(&second).contains("4 already finished"), "{}", stderr(&second));
+    assert!(
+        stderr(&second).contains("4 already finished"),
+        "{}",
+        stderr(&second)
+    );
 
     let last = study(&dir, "resumed", &[]);
     assert_eq!(last.status.code(), Some(0), "{}", stderr(&last));
     assert_eq!(read(&resumed, "study.csv"), whole);
     // Finished: a rerun computes nothing and writes the same bytes.
-    let again = run(&["study", &path(&dir, "study.toml"), "--out", &path(&dir, "resumed")]);
+    let again = run(&[
+        "study",
+        &path(&dir, "study.toml"),
+        "--out",
+        &path(&dir, "resumed"),
+    ]);
     assert!(stderr(&again).contains(&format!("{CASES} already finished")));
     assert_eq!(read(&resumed, "study.csv"), whole);
 }
@@ -294,17 +307,32 @@ fn bad_study_files_exit_2_naming_the_key_with_nothing_written() {
     for (text, expected) in cases {
         let dir = study_folder("bad", &text);
         let example = std::fs::read_to_string(root().join(EXAMPLE)).unwrap();
-        std::fs::write(dir.join("bad.toml"), example.replace("cd = 0.8", "cd = -0.8")).unwrap();
+        std::fs::write(
+            dir.join("bad.toml"),
+            example.replace("cd = 0.8", "cd = -0.8"),
+        )
+        .unwrap();
         let out = study(&dir, "out", &[]);
         assert_eq!(out.status.code(), Some(2), "{text}: {}", stderr(&out));
         assert!(stderr(&out).contains(expected), "{text}: {}", stderr(&out));
         assert!(!dir.join("out").exists(), "{text}: wrote its folder");
     }
-    let dir = study_folder("bad-base", "base = \"bad.toml\"\n[axes]\n\"load.weight\" = [1.0]\n");
+    let dir = study_folder(
+        "bad-base",
+        "base = \"bad.toml\"\n[axes]\n\"load.weight\" = [1.0]\n",
+    );
     let example = std::fs::read_to_string(root().join(EXAMPLE)).unwrap();
-    std::fs::write(dir.join("bad.toml"), example.replace("cd = 0.8", "cd = -0.8")).unwrap();
+    std::fs::write(
+        dir.join("bad.toml"),
+        example.replace("cd = 0.8", "cd = -0.8"),
+    )
+    .unwrap();
     let out = study(&dir, "out", &[]);
-    assert!(stderr(&out).contains("aero.cd: -0.8 is out of range"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("aero.cd: -0.8 is out of range"),
+        "{}",
+        stderr(&out)
+    );
     for flag in [["--shard", "3/3"], ["--shard", "x"]] {
         let dir = study_folder("bad-flag", STUDY);
         let out = study(&dir, "out", &flag);
@@ -318,7 +346,11 @@ fn bad_study_files_exit_2_naming_the_key_with_nothing_written() {
 fn merge_refuses_foreign_missing_and_duplicated_shards() {
     let dir = study_folder("merge", STUDY);
     for k in 0..3 {
-        assert!(study(&dir, &format!("s{k}"), &["--shard", &format!("{k}/3")]).status.success());
+        assert!(
+            study(&dir, &format!("s{k}"), &["--shard", &format!("{k}/3")])
+                .status
+                .success()
+        );
     }
     // The same study with another requested weight is another study.
     let other = study_folder("merge-other", &STUDY.replace("400.0", "450.0"));
@@ -345,10 +377,19 @@ fn merge_refuses_foreign_missing_and_duplicated_shards() {
 
     let s = |name: &str| path(&dir, name);
     for (dirs, expected) in [
-        (vec![s("s0"), s("s1"), path(&other, "s2")], "a different study"),
+        (
+            vec![s("s0"), s("s1"), path(&other, "s2")],
+            "a different study",
+        ),
         (vec![s("s0"), s("s1")], "1 of 3 shards missing: 2/3"),
-        (vec![s("s0"), s("s1"), s("s2"), s("copy")], "shard 0/3 appears twice"),
-        (vec![s("s0"), s("tampered"), s("s2")], "holds 2 rows, its manifest"),
+        (
+            vec![s("s0"), s("s1"), s("s2"), s("copy")],
+            "shard 0/3 appears twice",
+        ),
+        (
+            vec![s("s0"), s("tampered"), s("s2")],
+            "holds 2 rows, its manifest",
+        ),
         (vec![s("s0"), s("s1"), s("s2"), s("nothing")], "nothing"),
     ] {
         std::fs::create_dir_all(dir.join("nothing")).unwrap();
@@ -358,7 +399,11 @@ fn merge_refuses_foreign_missing_and_duplicated_shards() {
         args.extend(["--out", &out_dir]);
         let out = run(&args);
         assert_eq!(out.status.code(), Some(2), "{expected}: {}", stderr(&out));
-        assert!(stderr(&out).contains(expected), "{expected}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(expected),
+            "{expected}: {}",
+            stderr(&out)
+        );
         assert!(!dir.join("merged").exists());
     }
 }
@@ -370,13 +415,19 @@ fn a_second_run_of_the_same_shard_is_refused_while_the_first_holds_its_record() 
     let manifest: serde_json::Value =
         serde_json::from_str(&read(&dir.join("out"), "study.json")).unwrap();
     let hash = manifest["study_sha256"].as_str().unwrap();
-    let record = dir.join("out").join(format!("study-{}.progress", &hash[..16]));
+    let record = dir
+        .join("out")
+        .join(format!("study-{}.progress", &hash[..16]));
     let before = std::fs::read(&record).unwrap();
     let held = std::fs::File::open(&record).unwrap();
     rustix::fs::flock(&held, rustix::fs::FlockOperation::LockExclusive).unwrap();
     let out = study(&dir, "out", &[]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("another `slungwheel study` is running shard 0/1"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("another `slungwheel study` is running shard 0/1"),
+        "{}",
+        stderr(&out)
+    );
     assert_eq!(std::fs::read(&record).unwrap(), before);
     drop(held);
     assert!(study(&dir, "out", &[]).status.success());

@@ -55,8 +55,7 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
     })?;
     bar.finish();
 
-    let header =
-        report::study::study_csv_header(&study.columns(), study.units(), &study.weights);
+    let header = report::study::study_csv_header(&study.columns(), study.units(), &study.weights);
     let csv = report::study::study_csv(&header, rows.values().map(String::as_str));
     let run = RunId::new();
     let manifest = Manifest::new(&study, shard, run.as_str());
@@ -102,7 +101,8 @@ fn run_merge(args: MergeArgs) -> Result<Outcome> {
         run_id: run.as_str().to_owned(),
         ..merged.manifest
     };
-    let svg = report::study::study_svg_of_run(&title(Path::new(&manifest.study)), &merged.csv, &run)?;
+    let svg =
+        report::study::study_svg_of_run(&title(Path::new(&manifest.study)), &merged.csv, &run)?;
     if !args.quiet {
         say(&format!(
             "merged {} cases of study {}",

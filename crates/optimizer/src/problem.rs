@@ -357,7 +357,7 @@ fn read_name(field: &Field) -> Result<String, ProblemError> {
 /// User text quoted in a message, with control characters and
 /// noncharacters escaped (`\u{1b}`), so that a message never sends raw
 /// escape sequences to the terminal.
-fn printable(text: &str) -> String {
+pub fn printable(text: &str) -> String {
     text.chars()
         .map(|c| {
             if is_forbidden_in_name(c) {

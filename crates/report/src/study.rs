@@ -194,10 +194,13 @@ impl Column {
         let positions = cells
             .iter()
             .map(|&cell| {
-                let index = categories.iter().position(|c| c == cell).unwrap_or_else(|| {
-                    categories.push(cell.to_owned());
-                    categories.len() - 1
-                });
+                let index = categories
+                    .iter()
+                    .position(|c| c == cell)
+                    .unwrap_or_else(|| {
+                        categories.push(cell.to_owned());
+                        categories.len() - 1
+                    });
                 index as f64
             })
             .collect();
@@ -211,7 +214,11 @@ impl Column {
     fn range(&self) -> Range<f64> {
         if self.categories.is_empty() {
             let lo = self.positions.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = self.positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let hi = self
+                .positions
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max);
             padded(lo, hi)
         } else {
             -0.5..self.categories.len() as f64 - 0.5
@@ -275,7 +282,11 @@ fn study_svg(title: &str, csv: &[u8]) -> Result<String, ReportError> {
         .collect();
     let weights: Vec<Option<f64>> = records
         .iter()
-        .map(|r| (&r[status] == "feasible").then(|| r[weight].parse().ok()).flatten())
+        .map(|r| {
+            (&r[status] == "feasible")
+                .then(|| r[weight].parse().ok())
+                .flatten()
+        })
         .collect();
 
     let across = if columns.len() > 1 { 2 } else { 1 };
@@ -331,9 +342,11 @@ fn study_svg(title: &str, csv: &[u8]) -> Result<String, ReportError> {
             chart.draw_series(points.clone().filter_map(|(&x, w)| {
                 w.map(|y| Circle::new((x, y), 3, FEASIBLE_COLOR.filled()))
             }))?;
-            chart.draw_series(points.filter(|(_, w)| w.is_none()).map(|(&x, _)| {
-                Cross::new((x, floor), 4, INFEASIBLE_COLOR.stroke_width(2))
-            }))?;
+            chart.draw_series(
+                points
+                    .filter(|(_, w)| w.is_none())
+                    .map(|(&x, _)| Cross::new((x, floor), 4, INFEASIBLE_COLOR.stroke_width(2))),
+            )?;
         }
         figure.present()?;
     }
@@ -361,7 +374,10 @@ mod tests {
 
     #[test]
     fn rows_line_up_with_the_header() {
-        let columns = ["load.weight".to_owned(), "envelope.cable_length[0]".to_owned()];
+        let columns = [
+            "load.weight".to_owned(),
+            "envelope.cable_length[0]".to_owned(),
+        ];
         let header = study_csv_header(&columns, Units::Imperial, &[500.0, 1000.0]);
         assert_eq!(
             header,
@@ -396,7 +412,10 @@ mod tests {
     #[test]
     fn units_follow_the_problem() {
         assert_eq!(unit_of_key("load.weight", Units::Si).as_deref(), Some("N"));
-        assert_eq!(unit_of_key("aero.reference_area", Units::Si).as_deref(), Some("m²"));
+        assert_eq!(
+            unit_of_key("aero.reference_area", Units::Si).as_deref(),
+            Some("m²")
+        );
         assert_eq!(
             unit_of_key("stability.lateral.decay_rate", Units::Si).as_deref(),
             Some("1/s")
@@ -411,7 +430,10 @@ mod tests {
                    0,5000,disk,feasible,70\n1,10000,ring,feasible,140\n2,20000,disk,infeasible,\n";
         let svg = study_svg("t", csv.as_bytes()).unwrap();
         let doc = roxmltree::Document::parse(&svg).unwrap();
-        let circles = doc.descendants().filter(|n| n.has_tag_name("circle")).count();
+        let circles = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("circle"))
+            .count();
         assert_eq!(circles, 2 * 2, "two feasible cases in each of two panels");
         assert!(svg.contains("ring") && svg.contains("disk"));
     }

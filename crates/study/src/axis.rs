@@ -8,6 +8,7 @@
 //! "wheel.shape" = ["disk", "ring"]
 //! ```
 
+use optimizer::problem::printable;
 use toml::Value;
 
 use crate::StudyError;
@@ -90,7 +91,7 @@ impl Axis {
     /// The axis `key = value` of a study file's `[axes]`; `continuous`
     /// allows a range without `steps`.
     pub fn read(key: &str, value: &Value, continuous: bool) -> Result<Axis, StudyError> {
-        let path = format!("axes.\"{key}\"");
+        let path = format!("axes.\"{}\"", printable(key));
         let values = match value {
             Value::Array(list) if list.is_empty() => {
                 return Err(StudyError::field(
@@ -124,14 +125,14 @@ impl Axis {
     }
 
     /// How many values it takes; `None` for a continuous range.
-    pub fn len(&self) -> Option<usize> {
+    pub fn value_count(&self) -> Option<usize> {
         match &self.values {
             Values::List(list) => Some(list.len()),
             Values::Range(range) => range.steps,
         }
     }
 
-    /// The `i`-th value, `i < len()`.
+    /// The `i`-th value, `i < value_count()`.
     pub fn value(&self, i: usize) -> Value {
         match &self.values {
             Values::List(list) => list[i].clone(),
@@ -144,7 +145,7 @@ impl Axis {
     /// The value at `t ∈ [0, 1)`: the value of stratum `⌊t·len⌋` of a
     /// discrete axis, or the point `t` along a continuous range.
     pub fn value_at(&self, t: f64) -> Value {
-        match self.len() {
+        match self.value_count() {
             Some(n) => self.value(((t * n as f64) as usize).min(n - 1)),
             None => match &self.values {
                 Values::Range(range) => Value::Float(range.at(t)),
@@ -212,7 +213,7 @@ const RANGE_KEYS: &[&str] = &["from", "to", "steps", "scale"];
 fn read_range(path: &str, table: &toml::Table, continuous: bool) -> Result<Range, StudyError> {
     if let Some(unknown) = table.keys().find(|k| !RANGE_KEYS.contains(&k.as_str())) {
         return Err(StudyError::field(
-            format!("{path}.{unknown}"),
+            format!("{path}.{}", printable(unknown)),
             format!("unknown key; expected one of {}", RANGE_KEYS.join(", ")),
         ));
     }
@@ -313,13 +314,28 @@ mod tests {
     fn bad_axes_name_their_key() {
         for (text, path) in [
             ("[]", "axes.\"load.weight\""),
-            ("{ from = 1.0, to = 2.0, steps = 0 }", "axes.\"load.weight\".steps"),
-            ("{ from = 1.0, to = 2.0, steps = 1 }", "axes.\"load.weight\".steps"),
+            (
+                "{ from = 1.0, to = 2.0, steps = 0 }",
+                "axes.\"load.weight\".steps",
+            ),
+            (
+                "{ from = 1.0, to = 2.0, steps = 1 }",
+                "axes.\"load.weight\".steps",
+            ),
             ("{ from = 1.0, to = 2.0 }", "axes.\"load.weight\".steps"),
-            ("{ from = 1.0, to = 2.0, steps = 3, step = 1 }", "axes.\"load.weight\".step"),
+            (
+                "{ from = 1.0, to = 2.0, steps = 3, step = 1 }",
+                "axes.\"load.weight\".step",
+            ),
             ("{ to = 2.0, steps = 3 }", "axes.\"load.weight\".from"),
-            ("{ from = 0.0, to = 2.0, steps = 3, scale = \"log\" }", "axes.\"load.weight\""),
-            ("{ from = 1.0, to = 2.0, steps = 3, scale = \"ln\" }", "axes.\"load.weight\".scale"),
+            (
+                "{ from = 0.0, to = 2.0, steps = 3, scale = \"log\" }",
+                "axes.\"load.weight\"",
+            ),
+            (
+                "{ from = 1.0, to = 2.0, steps = 3, scale = \"ln\" }",
+                "axes.\"load.weight\".scale",
+            ),
             ("5.0", "axes.\"load.weight\""),
         ] {
             match axis(text) {

@@ -59,7 +59,7 @@ impl Cases {
             Design::Full => {
                 let mut count: u64 = 1;
                 for axis in &axes {
-                    let n = axis.len().expect("a full design has discrete axes") as u64;
+                    let n = axis.value_count().expect("a full design has discrete axes") as u64;
                     count = count.saturating_mul(n);
                 }
                 if count > MAX_CASES {
@@ -111,7 +111,7 @@ impl Cases {
                     .iter()
                     .rev()
                     .map(|axis| {
-                        let n = axis.len().expect("discrete") as u64;
+                        let n = axis.value_count().expect("discrete") as u64;
                         let value = axis.value((rest % n) as usize);
                         rest /= n;
                         value
@@ -213,11 +213,23 @@ mod tests {
         }
         assert!(a_strata.iter().all(|&k| k == 1), "{a_strata:?}");
         assert!(b_strata.iter().all(|&k| k == 1), "{b_strata:?}");
-        let again = Cases::new(cases.axes().to_vec(), Design::LatinHypercube { samples: n, seed: 7 })
-            .unwrap();
+        let again = Cases::new(
+            cases.axes().to_vec(),
+            Design::LatinHypercube {
+                samples: n,
+                seed: 7,
+            },
+        )
+        .unwrap();
         assert_eq!(again.values(13), cases.values(13));
-        let other = Cases::new(cases.axes().to_vec(), Design::LatinHypercube { samples: n, seed: 8 })
-            .unwrap();
+        let other = Cases::new(
+            cases.axes().to_vec(),
+            Design::LatinHypercube {
+                samples: n,
+                seed: 8,
+            },
+        )
+        .unwrap();
         assert_ne!(other.values(13), cases.values(13));
     }
 
@@ -233,6 +245,10 @@ mod tests {
     fn too_many_cases_are_refused() {
         let big = axis("a", "{ from = 0.0, to = 1.0, steps = 100000 }");
         let error = Cases::new(vec![big.clone(), big], Design::Full).unwrap_err();
-        assert!(error.to_string().starts_with("axes: the full factorial has 10000000000 cases"));
+        assert!(
+            error
+                .to_string()
+                .starts_with("axes: the full factorial has 10000000000 cases")
+        );
     }
 }

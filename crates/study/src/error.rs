@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use optimizer::error::ProblemError;
+use optimizer::problem::printable;
 
 /// Why a study could not be read, run or merged. A bad study file names
 /// the key (`axes."load.weight".steps`); a bad case names the case, its
@@ -30,7 +31,7 @@ pub enum StudyError {
     },
     /// An axis whose key cannot be set in a problem file, or whose first
     /// value the problem reader refuses.
-    #[error("axes.\"{key}\": {source}")]
+    #[error("axes.\"{}\": {source}", printable(key))]
     Axis {
         /// The axis key.
         key: String,

@@ -88,7 +88,8 @@ impl Progress {
             Err(error) => return Err(StudyError::io(&path)(error.into())),
         }
         let mut bytes = Vec::new();
-        file.read_to_end(&mut bytes).map_err(StudyError::io(&path))?;
+        file.read_to_end(&mut bytes)
+            .map_err(StudyError::io(&path))?;
         let header = header(study, shard);
         let (rows, keep) = if bytes.starts_with(header.as_bytes()) {
             read_rows(&bytes, header.len(), study.cases.count(), shard)
@@ -101,8 +102,7 @@ impl Progress {
         } else {
             return Err(StudyError::Foreign {
                 path,
-                why: "is not the progress record of this study and shard; move it away"
-                    .to_owned(),
+                why: "is not the progress record of this study and shard; move it away".to_owned(),
             });
         };
         file.set_len(keep as u64).map_err(StudyError::io(&path))?;
@@ -163,7 +163,12 @@ impl Progress {
 
 /// The rows of the record after its header, and where the last good one
 /// ends.
-fn read_rows(bytes: &[u8], start: usize, cases: u64, shard: Shard) -> (BTreeMap<u64, String>, usize) {
+fn read_rows(
+    bytes: &[u8],
+    start: usize,
+    cases: u64,
+    shard: Shard,
+) -> (BTreeMap<u64, String>, usize) {
     let mut rows = BTreeMap::new();
     let mut end = start;
     for line in bytes[start..].split_inclusive(|&b| b == b'\n') {

@@ -50,17 +50,17 @@ pub fn run_shard(
             record.sync()?;
             Ok(rows)
         });
-        let computed = todo
-            .par_iter()
-            .try_for_each_with(sender, |sender, &case| -> Result<(), StudyError> {
-                let problem = study.problem(case)?;
-                let outcome = solve_case(&problem, &study.weights)?;
-                // A closed channel means the writer failed; its error is
-                // the one reported.
-                sender
-                    .send((case, render(case, &outcome)))
-                    .map_err(|_| StudyError::Incomplete("the progress writer stopped".into()))
-            });
+        let computed =
+            todo.par_iter()
+                .try_for_each_with(sender, |sender, &case| -> Result<(), StudyError> {
+                    let problem = study.problem(case)?;
+                    let outcome = solve_case(&problem, &study.weights)?;
+                    // A closed channel means the writer failed; its error is
+                    // the one reported.
+                    sender
+                        .send((case, render(case, &outcome)))
+                        .map_err(|_| StudyError::Incomplete("the progress writer stopped".into()))
+                });
         let rows = writer.join().expect("the writer does not panic")?;
         computed.map(|()| rows)
     })?;

@@ -165,8 +165,11 @@ mod tests {
         };
         assert_eq!(Shard::from_slurm(env(&[])).unwrap(), None);
         assert_eq!(
-            Shard::from_slurm(env(&[("SLURM_ARRAY_TASK_ID", "2"), ("SLURM_ARRAY_TASK_COUNT", "4")]))
-                .unwrap(),
+            Shard::from_slurm(env(&[
+                ("SLURM_ARRAY_TASK_ID", "2"),
+                ("SLURM_ARRAY_TASK_COUNT", "4")
+            ]))
+            .unwrap(),
             Some(Shard { index: 2, count: 4 })
         );
         assert_eq!(
@@ -183,6 +186,9 @@ mod tests {
             ("SLURM_ARRAY_TASK_COUNT", "4"),
         ]))
         .unwrap_err();
-        assert!(error.to_string().starts_with("SLURM_ARRAY_TASK_ID: "), "{error}");
+        assert!(
+            error.to_string().starts_with("SLURM_ARRAY_TASK_ID: "),
+            "{error}"
+        );
     }
 }

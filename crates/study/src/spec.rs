@@ -105,7 +105,7 @@ impl Study {
     ) -> Result<Study, StudyError> {
         if let Some(unknown) = table.keys().find(|k| !TOP_KEYS.contains(&k.as_str())) {
             return Err(StudyError::field(
-                unknown.clone(),
+                problem::printable(unknown),
                 format!("unknown key; expected one of {}", TOP_KEYS.join(", ")),
             ));
         }
@@ -165,7 +165,7 @@ impl Study {
                 .axes()
                 .iter()
                 .zip(&values)
-                .map(|(axis, value)| format!("{} = {value}", axis.key))
+                .map(|(axis, value)| format!("{} = {value}", problem::printable(&axis.key)))
                 .collect::<Vec<_>>()
                 .join(", "),
             source,
@@ -198,12 +198,12 @@ fn check_key(base: &Table, axis: &Axis) -> Result<(), StudyError> {
     };
     if FIXED_KEYS.contains(&axis.key.as_str()) {
         return Err(StudyError::field(
-            format!("axes.\"{}\"", axis.key),
+            format!("axes.\"{}\"", problem::printable(&axis.key)),
             "cannot be an axis: every column's unit follows the base problem's units",
         ));
     }
     let mut table = base.clone();
-    let first = match axis.len() {
+    let first = match axis.value_count() {
         Some(_) => axis.value(0),
         None => axis.value_at(0.0),
     };
@@ -213,7 +213,7 @@ fn check_key(base: &Table, axis: &Axis) -> Result<(), StudyError> {
 
 fn unknown_key(path: &str, key: &str, keys: &[&str]) -> StudyError {
     StudyError::field(
-        format!("{path}.{key}"),
+        format!("{path}.{}", problem::printable(key)),
         format!("unknown key; expected one of {}", keys.join(", ")),
     )
 }
@@ -287,14 +287,18 @@ fn read_axes(text: &str, value: Option<&Value>, design: Design) -> Result<Vec<Ax
     for key in keys_in_file_order(text, table) {
         let value = &table[&key];
         if let Value::Table(inner) = value
-            && !inner.keys().any(|k| ["from", "to", "steps", "scale"].contains(&k.as_str()))
+            && !inner
+                .keys()
+                .any(|k| ["from", "to", "steps", "scale"].contains(&k.as_str()))
         {
             let inner_key = inner.keys().next().map_or("…", String::as_str);
             return Err(StudyError::field(
-                format!("axes.{key}"),
+                format!("axes.{}", problem::printable(&key)),
                 format!(
                     "is a table, not an axis; write a dotted key in quotes: \
-                     \"{key}.{inner_key}\" = […]"
+                     \"{}.{}\" = […]",
+                    problem::printable(&key),
+                    problem::printable(inner_key)
                 ),
             ));
         }
@@ -351,7 +355,10 @@ fn read_weights(value: Option<&Value>) -> Result<Vec<f64>, StudyError> {
     let Value::Array(list) = weights else {
         return Err(StudyError::field(
             "output.weights",
-            format!("expected a list of wheel weights, found {}", weights.type_str()),
+            format!(
+                "expected a list of wheel weights, found {}",
+                weights.type_str()
+            ),
         ));
     };
     if list.len() > MAX_WEIGHTS {
