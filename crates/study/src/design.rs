@@ -52,8 +52,8 @@ enum Plan {
 }
 
 impl Cases {
-    /// The cases of `axes` under `design`; `path` names the design's key
-    /// for a message.
+    /// The cases of `axes` under `design`; a full factorial beyond
+    /// [`MAX_CASES`] is refused.
     pub fn new(axes: Vec<Axis>, design: Design) -> Result<Cases, StudyError> {
         let plan = match design {
             Design::Full => {

@@ -11,9 +11,10 @@
 //! * [`case`] applies a case's values to the parsed base problem;
 //!   [`solve`] sizes it.
 //! * [`shard`] splits the cases deterministically (case `i` belongs to
-//!   shard `i mod N`), [`progress`] keeps an append-only record of the
-//!   finished cases so that a killed run resumes, [`manifest`] names what a
-//!   run's files hold, and [`merge`] joins the shards' files again.
+//!   shard `i mod N`), [`run`] sizes a shard's unfinished cases across
+//!   threads, [`progress`] keeps an append-only record of the finished
+//!   cases so that a killed run resumes, [`manifest`] names what a run's
+//!   files hold, and [`merge`] joins the shards' files again.
 //!
 //! ```
 //! use slungwheel_study::spec::Study;
