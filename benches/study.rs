@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
                 (dir, record, done)
             },
             |(dir, mut record, done)| {
-                study.validate_cases().unwrap();
+                study.validate_cases(Shard::WHOLE).unwrap();
                 let rows = run_shard(&study, Shard::WHOLE, done, &mut record, &render, &|_, _| {})
                     .unwrap();
                 (dir, black_box(rows))

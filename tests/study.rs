@@ -432,3 +432,37 @@ fn a_second_run_of_the_same_shard_is_refused_while_the_first_holds_its_record() 
     drop(held);
     assert!(study(&dir, "out", &[]).status.success());
 }
+
+#[test]
+fn a_shard_checks_its_own_cases_and_only_the_one_holding_a_bad_case_is_refused() {
+    let text =
+        "base = \"base.toml\"\n[axes]\n\"wheel.radius\" = [[0.3, 3.5], [0.3, 50.0], [0.3, 3.0]]\n";
+    let dir = study_folder("shard-check", text);
+    let good = study(&dir, "even", &["--shard", "0/2"]);
+    assert_eq!(good.status.code(), Some(0), "{}", stderr(&good));
+    assert_eq!(
+        read(&dir.join("even"), "shard-0-of-2.csv").lines().count(),
+        1 + 2
+    );
+    let bad = study(&dir, "odd", &["--shard", "1/2"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        stderr(&bad).contains("case 1 (wheel.radius = [0.3, 50.0])"),
+        "{}",
+        stderr(&bad)
+    );
+    assert!(!dir.join("odd").exists());
+    let merged = run(&[
+        "study",
+        "merge",
+        &path(&dir, "even"),
+        "--out",
+        &path(&dir, "m"),
+    ]);
+    assert_eq!(merged.status.code(), Some(2));
+    assert!(
+        stderr(&merged).contains("1 of 2 shards missing: 1/2"),
+        "{}",
+        stderr(&merged)
+    );
+}

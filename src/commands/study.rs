@@ -24,8 +24,9 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
         None => Shard::from_slurm(|name| std::env::var(name).ok())?.unwrap_or(Shard::WHOLE),
     };
     start_threads(args.threads)?;
-    let study = Study::from_file(&path)
-        .with_context(|| format!("{} is not a valid study", path.display()))?;
+    let invalid = || format!("{} is not a valid study", path.display());
+    let study = Study::from_file(&path).with_context(invalid)?;
+    study.validate_cases(shard).with_context(invalid)?;
     let dir = out_dir(&args.out, &path);
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let (mut record, done) = Record::open(&dir, &study, shard)?;

@@ -17,12 +17,14 @@ use toml::Value;
 use crate::StudyError;
 use crate::axis::Axis;
 
-/// The most cases a study may have: 10⁸ (about 14 hours at 2000 cases/s
-/// on one machine; more is a cluster's work split into several studies).
-pub const MAX_CASES: u64 = 100_000_000;
-/// The most samples of a Latin hypercube, whose per-axis orders are held
-/// in memory (4 bytes a sample and axis).
-pub const MAX_SAMPLES: u64 = 10_000_000;
+/// The most cases a study may have: 10⁷ (about 1.4 hours at 2000 cases/s
+/// on one machine). A run and a merge hold their rows in memory (about
+/// 200 bytes each), so this bounds them to a few GB; a larger study is
+/// several studies.
+pub const MAX_CASES: u64 = 10_000_000;
+/// The most samples of a Latin hypercube: as many as cases (its per-axis
+/// orders take 4 bytes a sample and axis).
+pub const MAX_SAMPLES: u64 = MAX_CASES;
 
 /// How cases are chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

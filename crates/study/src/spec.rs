@@ -12,11 +12,11 @@
 //! weights = [500.0, 1000.0]          # wheel weights whose front energy is wanted
 //! ```
 //!
-//! Reading checks everything a run needs before it starts: the keys of
-//! the study file, the base problem (a valid problem file on its own),
-//! each axis key (its first value applied to the base must pass the
-//! problem reader, so that a key the problem file does not have is
-//! refused by name), and then every case.
+//! Reading checks the keys of the study file, the base problem (a valid
+//! problem file on its own) and each axis key (its first value applied to
+//! the base must pass the problem reader, so that a key the problem file
+//! does not have is refused by name); [`Study::validate_cases`] then
+//! checks every case a run will size, before it sizes any.
 
 use std::path::{Path, PathBuf};
 
@@ -25,11 +25,11 @@ use optimizer::problem::{self, Problem};
 use rayon::prelude::*;
 use toml::{Table, Value};
 
-use crate::StudyError;
 use crate::axis::Axis;
 use crate::case;
 use crate::design::{Cases, Design, MAX_SAMPLES};
 use crate::hash::study_hash;
+use crate::{Shard, StudyError};
 
 /// The most wheel weights `[output] weights` may list.
 pub const MAX_WEIGHTS: usize = 100;
@@ -65,8 +65,7 @@ pub struct Study {
 }
 
 impl Study {
-    /// Reads and validates a study file and its base problem; every case
-    /// is checked too.
+    /// Reads and validates a study file and its base problem.
     pub fn from_file(path: &Path) -> Result<Study, StudyError> {
         let text = problem::read_text(path).map_err(StudyError::Read)?;
         let table = problem::parse_table(&text).map_err(StudyError::Read)?;
@@ -91,9 +90,7 @@ impl Study {
             path: base_path.clone(),
             source,
         })?;
-        let study = Study::from_texts(path, &text, &table, base_path, &base_text)?;
-        study.validate_cases()?;
-        Ok(study)
+        Study::from_texts(path, &text, &table, base_path, &base_text)
     }
 
     fn from_texts(
@@ -176,10 +173,11 @@ impl Study {
         Problem::from_table(&table).map_err(invalid)
     }
 
-    /// Checks every case, in parallel; the error is that of the first
-    /// invalid case, so that it does not depend on the threads.
-    pub fn validate_cases(&self) -> Result<(), StudyError> {
-        match (0..self.cases.count())
+    /// Checks every case of `shard`, in parallel; the error is that of its
+    /// first invalid case, so that it does not depend on the threads.
+    pub fn validate_cases(&self, shard: Shard) -> Result<(), StudyError> {
+        let cases: Vec<u64> = shard.cases(self.cases.count()).collect();
+        match cases
             .into_par_iter()
             .find_first(|&case| self.problem(case).is_err())
         {
