@@ -34,7 +34,13 @@ fn study() -> Study {
 
 fn render(study: &Study) -> impl Fn(u64, &Outcome) -> String + Sync + '_ {
     |case, outcome| {
-        report::study::study_csv_row(case, &study.cells(case), outcome, study.weights.len())
+        report::study::study_csv_row(
+            case,
+            &study.cells(case),
+            outcome,
+            study.weights.len(),
+            study.units(),
+        )
     }
 }
 

@@ -303,9 +303,9 @@ pub struct StudyArgs {
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
     /// Worker threads, at most 4 × the available cores [default: all cores].
-    #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
-    /// No progress bar and no summary; errors still print.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub threads: Option<i128>,
+    /// No progress bar and no summary; errors and the `wrote …` lines still print.
     #[arg(long)]
     pub quiet: bool,
 }
@@ -328,7 +328,7 @@ pub struct MergeArgs {
     /// Folder for the merged study.csv, study.svg and study.json.
     #[arg(long, value_name = "DIR", required = true)]
     pub out: PathBuf,
-    /// No summary; errors still print.
+    /// No summary; errors and the `wrote …` lines still print.
     #[arg(long)]
     pub quiet: bool,
 }

@@ -148,8 +148,8 @@ fn a_case_row_is_what_solve_finds_for_that_problem_file() {
     for case in [5, 10] {
         let row = &rows[case];
         assert_eq!(cell(row, "case"), case.to_string());
-        let weight = cell(row, "load.weight [lbf]");
-        let low = cell(row, "envelope.cable_length[0] [ft]");
+        let weight = cell(row, "load.weight");
+        let low = cell(row, "envelope.cable_length[0]");
         assert_eq!(low, if case % 2 == 0 { "60" } else { "40" });
         let text = example
             .replace("weight = 10000.0", &format!("weight = {weight}"))
@@ -176,7 +176,8 @@ fn a_case_row_is_what_solve_finds_for_that_problem_file() {
                 .unwrap()
                 .1
                 .clone();
-            assert_eq!(cell(row, "lightest_wheel_weight [lbf]"), solve_weight);
+            assert_eq!(cell(row, "lightest_wheel_weight"), solve_weight);
+            assert_eq!(cell(row, "units"), "imperial");
         } else {
             assert_eq!(solved.status.code(), Some(1), "{}", stderr(&solved));
             assert!(front.is_empty());

@@ -46,17 +46,17 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
             record.path().display()
         ));
     }
-    let bar = Progress::with_eta(args.quiet, "cases");
+    let bar = Progress::cases(args.quiet);
     let weights = study.weights.len();
     let render = |case: u64, outcome: &study::Outcome| {
-        report::study::study_csv_row(case, &study.cells(case), outcome, weights)
+        report::study::study_csv_row(case, &study.cells(case), outcome, weights, study.units())
     };
     let rows = run_shard(&study, shard, done, &mut record, &render, &|done, total| {
         bar.update(done as usize, total as usize)
     })?;
     bar.finish();
 
-    let header = report::study::study_csv_header(&study.columns(), study.units(), &study.weights);
+    let header = report::study::study_csv_header(&study.columns(), &study.weights);
     let csv = report::study::study_csv(&header, rows.values().map(String::as_str));
     let run = RunId::new();
     let manifest = Manifest::new(&study, shard, run.as_str());
@@ -66,10 +66,10 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
         (format!("{stem}.json"), manifest.to_json()),
     ];
     if shard.is_whole() {
-        let svg = report::study::study_svg_of_run(&title(&path), &files[0].1, &run)?;
+        let svg = report::study::study_svg_of_run(&title(&path), &files[0].1, study.units(), &run)?;
         files.push(("study.svg".to_owned(), svg.into_bytes()));
     }
-    commit(&dir, files, args.quiet)
+    commit(&dir, files)
 }
 
 /// The plot's title: the study file's name.
@@ -83,15 +83,14 @@ fn title(study: &Path) -> String {
     )
 }
 
-fn commit(dir: &Path, files: Vec<(String, Vec<u8>)>, quiet: bool) -> Result<Outcome> {
+/// Commits the files into `dir` together; `write_outputs` says what it
+/// wrote.
+fn commit(dir: &Path, files: Vec<(String, Vec<u8>)>) -> Result<Outcome> {
     let (names, contents): (Vec<String>, Vec<Vec<u8>>) = files.into_iter().unzip();
-    let files = names.iter().map(String::as_str).zip(contents).collect();
-    let written = write_outputs(dir, files)?;
-    if !quiet {
-        for path in &written {
-            say(&format!("wrote {}", path.display()));
-        }
-    }
+    write_outputs(
+        dir,
+        names.iter().map(String::as_str).zip(contents).collect(),
+    )?;
     Ok(Outcome::Success)
 }
 
@@ -102,8 +101,12 @@ fn run_merge(args: MergeArgs) -> Result<Outcome> {
         run_id: run.as_str().to_owned(),
         ..merged.manifest
     };
-    let svg =
-        report::study::study_svg_of_run(&title(Path::new(&manifest.study)), &merged.csv, &run)?;
+    let svg = report::study::study_svg_of_run(
+        &title(Path::new(&manifest.study)),
+        &merged.csv,
+        manifest.units,
+        &run,
+    )?;
     if !args.quiet {
         say(&format!(
             "merged {} cases of study {}",
@@ -117,6 +120,5 @@ fn run_merge(args: MergeArgs) -> Result<Outcome> {
             ("study.json".to_owned(), manifest.to_json()),
             ("study.svg".to_owned(), svg.into_bytes()),
         ],
-        args.quiet,
     )
 }

@@ -6,15 +6,17 @@
 //! `infeasible`), the lightest wheel's `lightest_wheel_weight`,
 //! `lightest_radius`, `lightest_spin_rate`, `lightest_spin_energy`, the
 //! minimum spin energy at each requested wheel weight
-//! (`spin_energy_at_500_lbf`), and for an infeasible case the diagnosis'
+//! (`spin_energy_at_500`, at 500 in the force unit), and for an infeasible case the diagnosis'
 //! `infeasible_mode`, `infeasible_requirement` (its kind),
 //! `infeasible_required` (its bound) and `infeasible_best` (the best
 //! worst-case value any allowed wheel reaches, in the requirement's
-//! terms). A dimensional column has its unit in the header, after a
-//! space and in brackets (`lightest_radius [ft]`), as `simulate.csv`
-//! does. Numbers are written with full precision; a cell with nothing to
-//! say is empty. The CSV has no run id: its bytes depend only on the
-//! study, so that a resumed run and merged shards can be compared byte
+//! terms), and `units` (`imperial` or `si`). As in `front.csv`, units are
+//! not in the column names: each row's unit system is in its `units`
+//! column, and each column's unit follows from it (an axis column has the
+//! unit of its key in a problem file, docs/formats.md). Numbers are
+//! written with full precision; a cell with nothing to say is empty. The
+//! CSV has no run id: its bytes depend only on the study, so that a
+//! resumed run and merged shards can be compared byte
 //! for byte; the run id is in `study.json` and `study.svg`.
 
 use std::ops::Range;
@@ -29,66 +31,35 @@ use crate::plot::{FONT, LABEL_SIZE, padded};
 use crate::run::{RunId, stamp_svg};
 use crate::text::significant;
 
-/// The unit of a problem file's key in `units`, `None` for a
-/// dimensionless one (or a key this table does not know).
-pub fn unit_of_key(key: &str, units: Units) -> Option<String> {
-    let last = key.rsplit('.').next().unwrap_or(key);
-    let unit = match (key, last) {
-        (_, "length" | "width" | "height" | "gyration" | "reference_length") => units.length(),
-        ("envelope.cable_length" | "wheel.radius", _) => units.length(),
-        ("load.weight", _) => units.force(),
-        ("aero.reference_area", _) => return Some(format!("{}²", units.length())),
-        ("aero.air_density", _) => units.density(),
-        ("wheel.max_tip_speed", _) => units.speed(),
-        ("envelope.airspeed", _) => match units {
-            Units::Imperial => "kt",
-            Units::Si => "m/s",
-        },
-        (_, "cl_alpha" | "cm_alpha" | "cy_beta" | "cn_beta") => "1/rad",
-        (_, "decay_rate") => "1/s",
-        (_, "half_time") => "s",
-        _ => return None,
-    };
-    Some(unit.to_owned())
-}
-
-fn with_unit(name: &str, unit: Option<String>) -> String {
-    match unit {
-        Some(unit) => format!("{name} [{unit}]"),
-        None => name.to_owned(),
-    }
-}
-
-/// The name of the column of the energy at wheel weight `weight`.
-fn energy_column(weight: f64, units: Units) -> String {
-    format!(
-        "spin_energy_at_{}_{} [{}]",
-        Shown(weight),
-        units.force(),
-        units.energy()
-    )
+/// The name of the column of the energy at wheel weight `weight` (in
+/// the force unit).
+fn energy_column(weight: f64) -> String {
+    format!("spin_energy_at_{}", Shown(weight))
 }
 
 /// The CSV header (without its line end): `axis_columns` are the axes'
 /// columns in order, `weights` the wheel weights of `[output] weights`.
-pub fn study_csv_header(axis_columns: &[String], units: Units, weights: &[f64]) -> String {
+pub fn study_csv_header(axis_columns: &[String], weights: &[f64]) -> String {
     let mut header = vec!["case".to_owned()];
-    for column in axis_columns {
-        let key = column.split('[').next().unwrap_or(column);
-        header.push(with_unit(column, unit_of_key(key, units)));
-    }
-    header.push("status".to_owned());
-    header.push(format!("lightest_wheel_weight [{}]", units.force()));
-    header.push(format!("lightest_radius [{}]", units.length()));
-    header.push("lightest_spin_rate [rad/s]".to_owned());
-    header.push(format!("lightest_spin_energy [{}]", units.energy()));
-    header.extend(weights.iter().map(|&w| energy_column(w, units)));
+    header.extend(axis_columns.iter().cloned());
+    header.extend(
+        [
+            "status",
+            "lightest_wheel_weight",
+            "lightest_radius",
+            "lightest_spin_rate",
+            "lightest_spin_energy",
+        ]
+        .map(String::from),
+    );
+    header.extend(weights.iter().map(|&w| energy_column(w)));
     header.extend(
         [
             "infeasible_mode",
             "infeasible_requirement",
             "infeasible_required",
             "infeasible_best",
+            "units",
         ]
         .map(String::from),
     );
@@ -106,7 +77,13 @@ fn number(x: f64) -> String {
 
 /// One case's row (without its line end): `cells` are its axis cells,
 /// `weights` the number of requested wheel weights.
-pub fn study_csv_row(case: u64, cells: &[String], outcome: &Outcome, weights: usize) -> String {
+pub fn study_csv_row(
+    case: u64,
+    cells: &[String],
+    outcome: &Outcome,
+    weights: usize,
+    units: Units,
+) -> String {
     let mut row = vec![case.to_string()];
     row.extend(cells.iter().cloned());
     match outcome {
@@ -139,6 +116,7 @@ pub fn study_csv_row(case: u64, cells: &[String], outcome: &Outcome, weights: us
             row.push(number(*best_value));
         }
     }
+    row.push(units.name().to_owned());
     line(&row)
 }
 
@@ -245,11 +223,17 @@ impl Column {
 /// `study.svg` of the run `run_id`: the lightest feasible wheel weight
 /// of every case against each axis column of `csv` (a study.csv), one
 /// panel per column; an infeasible case is a cross on the panel's floor.
-pub fn study_svg_of_run(title: &str, csv: &[u8], run_id: &RunId) -> Result<String, ReportError> {
-    Ok(stamp_svg(&study_svg(title, csv)?, run_id))
+/// `units` are the study's (the CSV's `units` column).
+pub fn study_svg_of_run(
+    title: &str,
+    csv: &[u8],
+    units: Units,
+    run_id: &RunId,
+) -> Result<String, ReportError> {
+    Ok(stamp_svg(&study_svg(title, csv, units)?, run_id))
 }
 
-fn study_svg(title: &str, csv: &[u8]) -> Result<String, ReportError> {
+fn study_svg(title: &str, csv: &[u8], units: Units) -> Result<String, ReportError> {
     let mut reader = csv::ReaderBuilder::new().from_reader(csv);
     let header: Vec<String> = reader
         .headers()
@@ -269,7 +253,7 @@ fn study_svg(title: &str, csv: &[u8]) -> Result<String, ReportError> {
     };
     let status = find("status")?;
     let weight = find("lightest_wheel_weight")?;
-    let weight_name = header[weight].clone();
+    let weight_name = format!("lightest wheel weight W1 [{}]", units.force());
     // A column that holds one value throughout (the fixed end of a
     // range-valued key) has nothing to show.
     let columns: Vec<Column> = (1..status)
@@ -378,18 +362,26 @@ mod tests {
             "load.weight".to_owned(),
             "envelope.cable_length[0]".to_owned(),
         ];
-        let header = study_csv_header(&columns, Units::Imperial, &[500.0, 1000.0]);
+        let header = study_csv_header(&columns, &[500.0, 1000.0]);
         assert_eq!(
             header,
-            "case,load.weight [lbf],envelope.cable_length[0] [ft],status,\
-             lightest_wheel_weight [lbf],lightest_radius [ft],lightest_spin_rate [rad/s],\
-             lightest_spin_energy [ft·lbf],spin_energy_at_500_lbf [ft·lbf],\
-             spin_energy_at_1000_lbf [ft·lbf],infeasible_mode,infeasible_requirement,\
-             infeasible_required,infeasible_best"
+            "case,load.weight,envelope.cable_length[0],status,lightest_wheel_weight,\
+             lightest_radius,lightest_spin_rate,lightest_spin_energy,spin_energy_at_500,\
+             spin_energy_at_1000,infeasible_mode,infeasible_requirement,infeasible_required,\
+             infeasible_best,units"
         );
         let cells = ["5000".to_owned(), "60".to_owned()];
-        let good = study_csv_row(3, &cells, &feasible(vec![Some(1.5), None]), 2);
-        assert_eq!(good, "3,5000,60,feasible,138.5,3.5,171.25,,1.5,,,,,");
+        let good = study_csv_row(
+            3,
+            &cells,
+            &feasible(vec![Some(1.5), None]),
+            2,
+            Units::Imperial,
+        );
+        assert_eq!(
+            good,
+            "3,5000,60,feasible,138.5,3.5,171.25,,1.5,,,,,,imperial"
+        );
         let bad = study_csv_row(
             4,
             &cells,
@@ -402,33 +394,22 @@ mod tests {
                 best_value: 0.004,
             },
             2,
+            Units::Si,
         );
         let width = header.split(',').count();
         assert_eq!(good.split(',').count(), width);
-        assert_eq!(bad, "4,5000,60,infeasible,,,,,,,lateral,hurwitz,0.01,0.004");
+        assert_eq!(
+            bad,
+            "4,5000,60,infeasible,,,,,,,lateral,hurwitz,0.01,0.004,si"
+        );
         assert_eq!(bad.split(',').count(), width);
     }
 
     #[test]
-    fn units_follow_the_problem() {
-        assert_eq!(unit_of_key("load.weight", Units::Si).as_deref(), Some("N"));
-        assert_eq!(
-            unit_of_key("aero.reference_area", Units::Si).as_deref(),
-            Some("m²")
-        );
-        assert_eq!(
-            unit_of_key("stability.lateral.decay_rate", Units::Si).as_deref(),
-            Some("1/s")
-        );
-        assert_eq!(unit_of_key("envelope.drag_to_weight", Units::Si), None);
-        assert_eq!(unit_of_key("wheel.shape", Units::Si), None);
-    }
-
-    #[test]
     fn the_plot_has_a_point_per_feasible_case_and_a_cross_per_other() {
-        let csv = "case,load.weight [lbf],wheel.shape,status,lightest_wheel_weight [lbf]\n\
+        let csv = "case,load.weight,wheel.shape,status,lightest_wheel_weight\n\
                    0,5000,disk,feasible,70\n1,10000,ring,feasible,140\n2,20000,disk,infeasible,\n";
-        let svg = study_svg("t", csv.as_bytes()).unwrap();
+        let svg = study_svg("t", csv.as_bytes(), Units::Si).unwrap();
         let doc = roxmltree::Document::parse(&svg).unwrap();
         let circles = doc
             .descendants()
@@ -436,5 +417,6 @@ mod tests {
             .count();
         assert_eq!(circles, 2 * 2, "two feasible cases in each of two panels");
         assert!(svg.contains("ring") && svg.contains("disk"));
+        assert!(svg.contains("lightest wheel weight W1 [N]"));
     }
 }

@@ -1,24 +1,19 @@
 //! The identity of a study (SHA-256 of the tool version, the study file
 //! and the base problem) and the checksum of a progress record's lines.
 
-use sha2::{Digest, Sha256};
+use optimizer::problem::sha256_hex;
 
 /// SHA-256, in hex, of the tool version, the study file's text and the
 /// base problem's text, each preceded by its length so that no two
 /// different inputs are hashed as the same bytes. A result depends on
 /// nothing else, so equal hashes mean equal rows.
 pub(crate) fn study_hash(study_text: &str, base_text: &str) -> String {
-    let mut hasher = Sha256::new();
-    hasher.update(b"slungwheel study\0");
+    let mut bytes = b"slungwheel study\0".to_vec();
     for part in [env!("CARGO_PKG_VERSION"), study_text, base_text] {
-        hasher.update((part.len() as u64).to_le_bytes());
-        hasher.update(part.as_bytes());
+        bytes.extend_from_slice(&(part.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(part.as_bytes());
     }
-    hasher
-        .finalize()
-        .iter()
-        .map(|byte| format!("{byte:02x}"))
-        .collect()
+    sha256_hex(&bytes)
 }
 
 /// 64-bit FNV-1a of `bytes`: enough to tell a line torn by a crash from a

@@ -1,6 +1,7 @@
 //! `study.json` / `shard-K-of-N.json`: what a run's CSV holds, so that a
 //! merge can check that its shards belong together.
 
+use model::Units;
 use serde::{Deserialize, Serialize};
 
 use crate::{Shard, Study};
@@ -23,6 +24,8 @@ pub struct Manifest {
     pub shard: ShardRecord,
     /// Cases in the whole study.
     pub cases: u64,
+    /// The unit system of every number in the CSV: the base problem's.
+    pub units: Units,
     /// Rows in the CSV: the shard's cases.
     pub rows: u64,
     /// The CSV's file name, beside the manifest.
@@ -52,6 +55,7 @@ impl Manifest {
                 count: shard.count,
             },
             cases: study.cases.count(),
+            units: study.units(),
             rows: shard.len(study.cases.count()),
             csv: format!("{}.csv", shard.stem()),
         }
