@@ -1107,7 +1107,6 @@ proptest! {
     /// Where a front point's least margin is at a corner, its proven bound
     /// is within 1e-9 of it.
     #[test]
-    #[ignore = "bug: bounds are tried only 1e-10 and 1e-6 below the sampled worst case, then at the requirement"]
     fn front_points_carry_bounds_within_1e_9_of_a_corner_minimum(spec in example_like_spec()) {
         solve_and_check(&spec, true)?;
     }
@@ -1124,7 +1123,6 @@ fn edited_example(from: &str, to: &str) -> String {
 /// roots of Eq. (4) on the imaginary axis, a nutation that never decays
 /// (Eq. (5) asks `Δ3 > 0`). Plain stability, `hurwitz = 0`, is not met.
 #[test]
-#[ignore = "bug: hurwitz = 0 accepts Δ3 ≡ 0 (Cnβ = 0, undamped nutation) as proven, and solve reports a front"]
 fn without_weathercock_stiffness_plain_stability_is_not_met() {
     let text = edited_example("cn_beta = 0.3", "cn_beta = 0.0").replace(
         "lateral = { hurwitz = 0.01 }",
@@ -1343,7 +1341,6 @@ fn assert_front_tight(problem: &Problem) {
 /// lightest wheel's least lateral margin is 6e-11 at the corner (0.03,
 /// 60 ft), and its proven bound is 0.
 #[test]
-#[ignore = "bug: with a requirement of 0 active, the proven bound is 0 where the least margin is ~1e-10"]
 fn a_bound_at_a_requirement_of_zero_is_tight() {
     let text = edited_example(
         "lateral = { hurwitz = 0.01 }",
@@ -1356,7 +1353,6 @@ fn a_bound_at_a_requirement_of_zero_is_tight() {
 /// difference `1 − a0a3/(a1a2) − a1a4/(a2a3)` of terms 0.43 and 0.57: the
 /// proof resolves it to 1e-9 but not 1e-10, and the bound is 1e-6 below.
 #[test]
-#[ignore = "bug: a margin the proof resolves to 1e-9 but not 1e-10 gets a bound 1e-6 below it"]
 fn a_bound_on_a_margin_with_heavy_cancellation_is_tight() {
     let spec = Spec {
         units: Units::Imperial,

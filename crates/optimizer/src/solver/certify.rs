@@ -146,8 +146,9 @@ impl Sizing<'_> {
             }
             last = Some(report.outcome);
             k = match report.outcome {
-                // Lower than sampled somewhere: only the requirement is left.
-                Outcome::Refuted { .. } => tight,
+                // Lower than sampled somewhere: only the requirement is left
+                // (and after it, nothing).
+                Outcome::Refuted { .. } => tight.max(k + 1),
                 // Not rounding: the budget ran out. The loosest step next.
                 Outcome::Undecided { .. } if k + 1 < tight && report.boxes >= TIGHT_BUDGET => {
                     tight - 1

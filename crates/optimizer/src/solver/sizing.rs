@@ -244,15 +244,15 @@ impl<'a> Sizing<'a> {
     ) -> Option<Candidate> {
         let s_min = spins.min()?;
         let (_, hi) = spins.interval_of(s_min)?;
+        // Off the window's lower end, so that a requirement of 0 is met by
+        // more than rounding; in the middle of a window narrower than that
+        // (where a lightest wheel's last window closes), which still meets
+        // every requirement by the slack it was tightened with.
         let s = if s_min > 0.0 {
-            s_min * (1.0 + self.settings.spin_slack)
+            (s_min * (1.0 + self.settings.spin_slack)).min(0.5 * (s_min + hi))
         } else {
             0.0
         };
-        // A window narrower than the slack cannot hold a provable design.
-        if s > hi {
-            return None;
-        }
         let energy = if s > 0.0 {
             s * self.energy_per_s(&inertias)
         } else {
