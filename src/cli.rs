@@ -188,7 +188,7 @@ pub struct CheckArgs {
     /// Print JSON: { "wheel": {…}, "lateral": {…}, "longitudinal": {…}, "limits": […], "pass": … }.
     #[arg(long)]
     pub json: bool,
-    /// Folder for report.html [default: out/<problem file stem>].
+    /// Folder for the design's report.html [default: out/<problem file stem>/check, beside, not over, solve's report].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }

@@ -78,6 +78,54 @@ fn a_box_of_1e303_ft_is_refused_instead_of_looping_for_ever() {
     assert!(!out.exists());
 }
 
+/// A weight of 1e200 lbf made every command that draws the report panic
+/// (the coefficients overflowed), and 1e-200 lbf gave an infeasible front
+/// for a problem that is the shipped one scaled.
+#[test]
+fn a_load_weight_beyond_floating_point_is_refused_by_every_command() {
+    let dir = scratch("huge-weight");
+    for weight in ["1e200", "1e-200"] {
+        let problem = edited(
+            &dir,
+            "p.toml",
+            "\nweight = 10000.0",
+            &format!("\nweight = {weight}"),
+        );
+        let out = dir.join("out");
+        let path = problem.to_str().unwrap();
+        let design = ["--wheel-fraction", "0.05", "--radius", "3", "--spin", "60"];
+        let flight = ["--drag-to-weight", "0.05", "--cable", "100"];
+        let mut commands: Vec<Vec<&str>> = vec![
+            vec!["solve", path, "--out", out.to_str().unwrap()],
+            vec!["curves", path, "--out", out.to_str().unwrap()],
+        ];
+        commands.push(
+            [
+                &["check", path, "--out", out.to_str().unwrap()][..],
+                &design,
+            ]
+            .concat(),
+        );
+        commands.push(
+            [
+                &["simulate", path, "--out", out.to_str().unwrap()][..],
+                &flight,
+            ]
+            .concat(),
+        );
+        for args in commands {
+            let result = run_within(&args, Duration::from_secs(20));
+            refused(
+                &result,
+                &format!(
+                    "load.weight: {weight} is out of range; expected a weight in [1e-50, 1e50] lbf"
+                ),
+            );
+        }
+        assert!(!out.exists());
+    }
+}
+
 #[test]
 fn an_endless_or_huge_problem_file_is_refused_naming_the_limit() {
     let dir = scratch("huge-file");

@@ -164,3 +164,39 @@ fn curves_that_fail_to_write_leave_the_earlier_curves_untouched() {
     assert_eq!(failed.status.code(), Some(2), "{}", stderr(&failed));
     assert_eq!(contents(&out), before);
 }
+
+/// `check` of a design from a front, with no `--out`, writes its report
+/// beside the front's folder rather than over the front's own report.html.
+#[test]
+fn a_check_after_a_solve_leaves_the_solves_report_in_place() {
+    let dir = scratch("check-beside-solve");
+    let problem = dir.join("box.toml");
+    std::fs::copy(root().join(EXAMPLE), &problem).unwrap();
+    let in_dir = |args: &[&str]| {
+        command(args)
+            .current_dir(&dir)
+            .env_remove(INJECT)
+            .output()
+            .expect("binary runs")
+    };
+    let solved = in_dir(&["solve", "box.toml", "--points", "4", "--quiet"]);
+    assert_eq!(solved.status.code(), Some(0), "{}", stderr(&solved));
+    let front = dir.join("out").join("box");
+    let before = contents(&front);
+    assert_eq!(names(&before), FRONT);
+    let checked = in_dir(&[
+        "check",
+        "box.toml",
+        "--from",
+        "out/box/front.json",
+        "--point",
+        "2",
+    ]);
+    assert_eq!(checked.status.code(), Some(0), "{}", stderr(&checked));
+    let after = contents(&front);
+    for name in FRONT {
+        assert_eq!(after.get(name), before.get(name), "{name} changed");
+    }
+    let page = std::fs::read_to_string(front.join("check").join("report.html")).unwrap();
+    assert!(page.contains("<html"), "check's report is a page");
+}

@@ -1496,3 +1496,56 @@ fn extreme_weights_give_the_same_fractions_or_are_refused() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------
+// 4. Modes at the edge of stability
+
+/// Two problems where the pitch–surge mode is within rounding of neutral
+/// at an envelope corner for small wheels (η ≈ 1e-20 there, against a
+/// `hurwitz = 0` that asks η > 0): designs were sized at that edge, none
+/// could be proven, and the search moved up from them until it gave up.
+/// Each has a design that `check` proves; the front must exist and start
+/// no heavier than it.
+#[test]
+fn a_nearly_neutral_pitch_mode_does_not_hide_a_proven_design() {
+    let cases = [
+        (
+            &[("decay_rate", 1e-3)][..],
+            vec![
+                ("weight", "15000.0".to_owned()),
+                ("cable_length", "[50.0, 120.0]".to_owned()),
+            ],
+            (0.032, 1.5307692307692309, 389.65415311853377),
+        ),
+        (
+            &[("damping", 2e-3)][..],
+            vec![
+                ("weight", "6000.0".to_owned()),
+                ("cn_beta", "0.5".to_owned()),
+                ("drag_to_weight", "[0.02, 0.15]".to_owned()),
+                ("cable_length", "[65.0, 200.0]".to_owned()),
+            ],
+            (0.2, 1.0, 103.3),
+        ),
+    ];
+    for (lateral, edits, (fraction, radius, spin)) in cases {
+        let case = Case::new(lateral, LONGITUDINAL, &edits);
+        let label = format!("{} with {edits:?}", table(lateral));
+        let wheel = Wheel {
+            shape: case.problem.wheel.shape,
+            fraction,
+            radius,
+            spin,
+        };
+        let report = optimizer::check::check_design(&case.problem, &wheel);
+        assert!(report.pass(), "{label}: check proves {wheel:?}");
+        let solution = case.solved();
+        assert_eq!(solution.status, Status::Optimal, "{label}");
+        assert!(
+            solution.points[0].wheel.fraction <= fraction,
+            "{label}: the front starts at W1/W {} above the proven {fraction}",
+            solution.points[0].wheel.fraction
+        );
+        assert_meets_everywhere(&case, &solution.points, &label);
+    }
+}

@@ -30,7 +30,12 @@ pub fn run(args: CheckArgs) -> Result<Outcome> {
     // Standard output first: if it cannot be written, the run fails with
     // the earlier files untouched.
     emit(&text)?;
-    let dir = out_dir(&args.out, &args.problem);
+    // Its own folder by default: solve's report.html of the same problem
+    // is a result too, and one design's report must not replace it.
+    let dir = match &args.out {
+        Some(dir) => dir.clone(),
+        None => out_dir(&None, &args.problem).join("check"),
+    };
     write_outputs(&dir, vec![("report.html", page.into_bytes())])?;
     Ok(if report.pass() {
         Outcome::Success

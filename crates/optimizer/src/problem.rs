@@ -179,6 +179,12 @@ pub const MAX_FILE_BYTES: u64 = 1 << 20;
 /// floating-point numbers.
 pub const BOX_DIMENSION_RANGE: [f64; 2] = [1e-3, 1e6];
 
+/// Allowed load weights (lbf or N). The physics is scale-free, but products
+/// of the weight in the quartics' coefficients leave the floating-point
+/// range beyond this (a weight of 10²⁰⁰ made the report's simulation
+/// panic, and one of 10⁻²⁰⁰ a front infeasible).
+pub const LOAD_WEIGHT_RANGE: [f64; 2] = [1e-50, 1e50];
+
 impl Problem {
     /// Reads and validates a problem file's text.
     ///
@@ -375,7 +381,19 @@ fn read_load(load: &Section, units: Units) -> Result<Load, ProblemError> {
         length: dimension("length")?,
         width: dimension("width")?,
         height: dimension("height")?,
-        weight: load.required("weight")?.positive()?,
+        weight: {
+            let [lo, hi] = LOAD_WEIGHT_RANGE;
+            load.required("weight")?.number_where(
+                &format!(
+                    "a weight in [{}, {}] {} (beyond that the quartics' coefficients leave the \
+                     floating-point range)",
+                    Shown(lo),
+                    Shown(hi),
+                    units.force()
+                ),
+                |x| (lo..=hi).contains(&x),
+            )?
+        },
         gyration: load
             .optional("gyration")
             .map(|field| read_gyration(field, units))

@@ -380,7 +380,8 @@ fn negative_weight() {
     let text = edited("weight = 10000.0", "weight = -10000.0");
     assert_message(
         &text,
-        "load.weight: -10000 is out of range; expected a number > 0",
+        "load.weight: -10000 is out of range; expected a weight in [1e-50, 1e50] lbf (beyond \
+         that the quartics' coefficients leave the floating-point range)",
     );
 }
 

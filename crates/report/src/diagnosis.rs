@@ -132,8 +132,15 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
          over the whole envelope: its spin window is narrower than the slack designs are \
          placed with, or its margin is within rounding of the requirement."
     };
+    // When the best wheel reaches this requirement where it was sampled,
+    // what fails is meeting it with the others, or proving it.
+    let headline = if requirement.met_by(diagnosis.best_value) {
+        "no allowed wheel could be shown to meet"
+    } else {
+        "no allowed wheel reaches"
+    };
     format!(
-        "infeasible: no allowed wheel reaches a lateral {what} {}: the best worst-case \
+        "infeasible: {headline} a lateral {what} {}: the best worst-case \
          lateral {what} any allowed wheel reaches is {} (wheel {} {}, radius {} {}, {spin}), \
          at D/W {}, cable {} {}.{alone} \
          Allow a heavier wheel, a larger radius or a higher tip speed, or fly longer cables.",

@@ -104,6 +104,9 @@ pub struct Prover {
     delta: Interval,
     /// `u = L/l` range, rounded outwards.
     inverse_length: Interval,
+    /// The cable lengths flown, exact: where a point of `u` is reported
+    /// as a length, the outward rounding is undone.
+    cable_length: (f64, f64),
     flights: Arc<FlightCache>,
 }
 
@@ -194,6 +197,7 @@ impl Prover {
             aero: AeroConstants::new(system, &scales),
             delta: Interval::new(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi),
             inverse_length: Interval::new(u_lo, u_hi),
+            cable_length: (envelope.cable_length.lo, envelope.cable_length.hi),
             flights: Arc::default(),
         }
     }
@@ -302,7 +306,8 @@ impl Prover {
         };
         let at = |cell: Cell| {
             let (delta, u) = cell.centre();
-            (delta, self.scales.length / u)
+            let (shortest, longest) = self.cable_length;
+            (delta, (self.scales.length / u).clamp(shortest, longest))
         };
         let outcome = match verdict {
             Verdict::Proven => Outcome::Proven,
