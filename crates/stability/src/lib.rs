@@ -45,6 +45,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod affine_family;
 pub mod complex_interval;
 pub mod dual;
 pub mod error;
