@@ -21,6 +21,9 @@ use crate::error::ProblemError;
 use crate::requirement::{Kind, ModeRequirements, Requirement};
 use crate::shown::Shown;
 
+mod orientation;
+pub use orientation::{AxisBounds, MAX_TILT_DEGREES};
+
 /// A closed interval `[lo, hi]` with `lo <= hi`. `lo == hi` is allowed and
 /// fixes the quantity: a single flight condition or cable length, a single
 /// wheel radius or weight fraction.
@@ -53,6 +56,8 @@ pub struct WheelBounds {
     pub weight_fraction: Range,
     /// Largest rim speed `ω1 r` (rim stress), `> 0`.
     pub max_tip_speed: f64,
+    /// Where the spin axis may point (`axis`, default the pitch axis).
+    pub axis: AxisBounds,
 }
 
 /// The margins each mode must keep everywhere in the envelope.
@@ -62,6 +67,10 @@ pub struct Requirements {
     pub lateral: ModeRequirements,
     /// Longitudinal quartic, Eq. (3).
     pub longitudinal: ModeRequirements,
+    /// Every root of the coupled motion of Eqs. (1)–(2) together
+    /// (`coupled`), if given; `lateral` and `longitudinal` may then be
+    /// empty, and off the pitch axis they are.
+    pub coupled: Option<ModeRequirements>,
 }
 
 impl Requirements {
@@ -142,8 +151,9 @@ const WHEEL_KEYS: &[&str] = &[
     "weight_fraction",
     "wheel_fraction",
     "max_tip_speed",
+    "axis",
 ];
-const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal"];
+const STABILITY_KEYS: &[&str] = &["lateral", "longitudinal", "coupled"];
 const MARGIN_KINDS: &[&str] = &["hurwitz", "decay_rate", "half_time", "damping"];
 const FRONT_KEYS: &[&str] = &["points"];
 const DRIVE_KEYS: &[&str] = &[
@@ -220,14 +230,17 @@ impl Problem {
         let (envelope, airspeed) =
             read_envelope(&root.section("envelope", ENVELOPE_KEYS)?, &system)?;
         let wheel = read_wheel(&root.section("wheel", WHEEL_KEYS)?, &load, units)?;
-        let stability = read_stability(&root.section("stability", STABILITY_KEYS)?)?;
+        let stability = read_stability(&root.section("stability", STABILITY_KEYS)?, &wheel.axis)?;
         let front = match root.optional("front") {
             Some(front) => read_front(&front.section(FRONT_KEYS)?)?,
             None => FrontSettings::default(),
         };
         let drive = root
             .optional("drive")
-            .map(|field| read_drive(&field.section(DRIVE_KEYS)?, wheel.shape))
+            .map(|field| {
+                orientation::check_drive_axis(&field, &wheel.axis, stability.coupled.is_some())?;
+                read_drive(&field.section(DRIVE_KEYS)?, wheel.shape)
+            })
             .transpose()?;
         Ok(Problem {
             name,
@@ -503,8 +516,10 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
 
     let radius_field = wheel.required("radius")?;
     let radius = radius_field.positive_range()?;
+    let axis = orientation::read_axis(wheel)?;
+    orientation::check_radius(&radius_field, radius, &axis, load, units)?;
     let max_radius = load.max_wheel_radius();
-    if radius.hi > max_radius {
+    if axis.is_pitch() && radius.hi > max_radius {
         let unit = units.length();
         return Err(radius_field.error(format!(
             "{} {unit} does not fit in the box: at most {} {unit} \
@@ -549,13 +564,17 @@ fn read_wheel(wheel: &Section, load: &Load, units: Units) -> Result<WheelBounds,
         radius,
         weight_fraction,
         max_tip_speed: wheel.required("max_tip_speed")?.positive()?,
+        axis,
     })
 }
 
-fn read_stability(stability: &Section) -> Result<Requirements, ProblemError> {
+fn read_stability(stability: &Section, axis: &AxisBounds) -> Result<Requirements, ProblemError> {
+    let coupled = orientation::read_coupled(stability)?;
+    let mode = |key| orientation::read_mode(stability, key, axis, coupled.is_some());
     Ok(Requirements {
-        lateral: read_margin(stability.required("lateral")?)?,
-        longitudinal: read_margin(stability.required("longitudinal")?)?,
+        lateral: mode("lateral")?,
+        longitudinal: mode("longitudinal")?,
+        coupled,
     })
 }
 
