@@ -8,6 +8,7 @@
 
 pub mod cable;
 pub mod check;
+pub mod coupled;
 pub mod drive;
 pub mod envelope;
 pub mod error;
@@ -21,7 +22,8 @@ pub mod solver;
 pub mod spin;
 
 pub use solver::{
-    Active, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Progress, Proof,
-    RequirementCheck, Solution, SolveError, SolveSettings, Status, Verdict, design_at_weight,
-    lightest_design, solve,
+    Active, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info, ModeReport,
+    Optimality, PROOF_METHOD, Progress, Proof, RequirementCheck, SAMPLED_METHOD, Sampled,
+    Solution, SolveError, SolveSettings, Status, Verdict, design_at_weight, lightest_design,
+    solve,
 };

@@ -65,6 +65,16 @@ impl SpinSet {
         set
     }
 
+    /// The union of `intervals`, given disjoint and increasing; beyond
+    /// [`MAX_INTERVALS`] the highest are dropped.
+    pub fn from_intervals(intervals: impl IntoIterator<Item = (f64, f64)>) -> Self {
+        let mut set = SpinSet::empty();
+        for (lo, hi) in intervals {
+            set.push(lo, hi);
+        }
+        set
+    }
+
     /// The intervals `[lo, hi]`; `hi` may be `∞`.
     pub fn intervals(&self) -> &[(f64, f64)] {
         &self.ends[..self.len]

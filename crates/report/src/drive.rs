@@ -122,6 +122,7 @@ fn rim_solution(solution: &DriveSolution) -> Solution {
             spin_energy: point.design.spin_energy,
             lateral: point.lateral.clone(),
             longitudinal: point.longitudinal.clone(),
+            coupled: None,
             active: point
                 .active
                 .iter()

@@ -64,6 +64,7 @@ pub(crate) fn front_point(
             },
         ),
         active,
+        coupled: None,
     }
 }
 
@@ -180,6 +181,7 @@ pub(crate) fn longitudinal_diagnosis() -> Diagnosis {
                 },
             ),
         ],
+        coupled_axis: None,
     }
 }
 
@@ -203,5 +205,6 @@ pub(crate) fn lateral_diagnosis() -> Diagnosis {
             spin: 600.0 / 3.5,
         },
         stable_cables: Vec::new(),
+        coupled_axis: None,
     }
 }

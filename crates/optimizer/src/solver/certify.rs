@@ -263,6 +263,7 @@ impl Sizing<'_> {
             lateral,
             longitudinal,
             active,
+            coupled: None,
         })
     }
 }

@@ -151,6 +151,7 @@ impl Sizing<'_> {
             best_value: requirement.express(best.value),
             best_wheel: wheel,
             stable_cables,
+            coupled_axis: None,
         }
     }
 

@@ -33,8 +33,9 @@ use crate::problem::Problem;
 pub use settings::{SettingsError, SolveSettings};
 use sizing::Sizing;
 pub use solution::{
-    Active, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Proof,
-    RequirementCheck, Solution, Status, Verdict,
+    Active, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info, ModeReport,
+    Optimality, PROOF_METHOD, Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Solution, Status,
+    Verdict,
 };
 
 /// The solver could not start.
@@ -59,7 +60,7 @@ impl<F: Fn(usize, usize) + Sync> Progress for F {
 }
 
 /// Fractions from `lightest` to `hi`, `n` of them, both ends included.
-fn sweep(lightest: f64, hi: f64, n: usize) -> Vec<f64> {
+pub(crate) fn sweep(lightest: f64, hi: f64, n: usize) -> Vec<f64> {
     if n == 1 || lightest >= hi {
         return vec![lightest];
     }
@@ -91,6 +92,11 @@ pub fn solve(
     progress: &dyn Progress,
 ) -> Result<Solution, SolveError> {
     settings.validate()?;
+    // A spin axis to choose, or requirements on the coupled motion: the
+    // degree-8 sizing of `crate::coupled`.
+    if crate::coupled::applies(problem) {
+        return Ok(crate::coupled::solve(problem, settings, progress));
+    }
     let started = Instant::now();
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();

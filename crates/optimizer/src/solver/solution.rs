@@ -24,6 +24,13 @@ pub enum Active {
     MinFraction,
     /// `w = w_hi`.
     MaxFraction,
+    /// A requirement on the coupled motion (`stability.coupled`) has its
+    /// worst case at its bound.
+    CoupledMargin,
+    /// The tilt toward yaw is at an end of its allowed range.
+    TiltToYawLimit,
+    /// The tilt toward roll is at an end of its allowed range.
+    TiltToRollLimit,
 }
 
 impl Active {
@@ -37,6 +44,9 @@ impl Active {
             Active::MaxTipSpeed => "max_tip_speed",
             Active::MinFraction => "min_fraction",
             Active::MaxFraction => "max_fraction",
+            Active::CoupledMargin => "coupled_margin",
+            Active::TiltToYawLimit => "tilt_to_yaw_limit",
+            Active::TiltToRollLimit => "tilt_to_roll_limit",
         }
     }
 }
@@ -162,6 +172,121 @@ pub struct FrontPoint {
     pub longitudinal: ModeReport,
     /// The constraints that hold with equality.
     pub active: Vec<Active>,
+    /// The spin axis and the coupled motion, when the problem states
+    /// requirements on it (`stability.coupled`) or the axis is not the
+    /// pitch axis; `lateral` and `longitudinal` then hold no requirements
+    /// and, off the pitch axis, no values (NaN): the two motions are one.
+    pub coupled: Option<CoupledReport>,
+}
+
+/// A design's spin axis and the worst cases of its coupled motion (Eqs. (1)
+/// and (2) together, degree 8) over the envelope, sampled, with the verdict
+/// on every requirement of `stability.coupled`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoupledReport {
+    /// The spin axis `e`, a unit vector in body axes (x forward, y
+    /// starboard, z down).
+    pub axis: [f64; 3],
+    /// Its tilt from the pitch axis toward yaw, `a`, degrees.
+    pub tilt_to_yaw: f64,
+    /// Its tilt toward roll, `b`, degrees: `e = (sin b, cos a cos b, sin a cos b)`.
+    pub tilt_to_roll: f64,
+    /// The worst decay rate `σ` of all eight roots, 1/s, and where.
+    pub decay_rate: EnvelopePoint,
+    /// The worst damping ratio `ζ`, and where.
+    pub damping: EnvelopePoint,
+    /// Each coupled requirement with its verdict.
+    pub checks: Vec<CoupledCheck>,
+}
+
+/// The method name of a verdict reached by sampling alone.
+pub const SAMPLED_METHOD: &str = "sampled";
+
+/// A requirement met at every point of a dense grid of the envelope, its
+/// worst case refined locally: sampled, not proven.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sampled {
+    /// [`SAMPLED_METHOD`].
+    pub method: &'static str,
+    /// The worst value found, in the requirement's terms: an upper bound
+    /// of the true worst `σ` or `ζ` (a lower one of `t½`), not a proven
+    /// bound.
+    pub worst: EnvelopePoint,
+    /// Envelope points evaluated.
+    pub points: u64,
+}
+
+/// What became of a requirement on the coupled motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CoupledVerdict {
+    /// Proven over the whole continuous envelope: along the pitch axis,
+    /// where the coupled polynomial is the product of Eqs. (3) and (4), by
+    /// proving it of both.
+    Proven(Proof),
+    /// Met wherever it was sampled, off the pitch axis: not proven.
+    Sampled(Sampled),
+    /// It fails at this point.
+    Fails(EnvelopePoint),
+    /// Neither proven nor refuted near this point: not met.
+    Unproven(EnvelopePoint),
+}
+
+/// A coupled requirement and its verdict.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoupledCheck {
+    /// What was required.
+    pub requirement: Requirement,
+    /// What became of it.
+    pub verdict: CoupledVerdict,
+}
+
+impl CoupledCheck {
+    /// The proof, when there is one.
+    pub fn proof(&self) -> Option<&Proof> {
+        match &self.verdict {
+            CoupledVerdict::Proven(proof) => Some(proof),
+            _ => None,
+        }
+    }
+
+    /// Whether it holds: proven, or met wherever it was sampled.
+    pub fn holds(&self) -> bool {
+        matches!(
+            self.verdict,
+            CoupledVerdict::Proven(_) | CoupledVerdict::Sampled(_)
+        )
+    }
+}
+
+impl CoupledReport {
+    /// The worst time to half amplitude, `ln 2/σ` at the worst decay rate.
+    pub fn half_time(&self) -> EnvelopePoint {
+        EnvelopePoint {
+            value: half_time(self.decay_rate.value),
+            ..self.decay_rate
+        }
+    }
+
+    /// The sampled worst case of a kind the coupled motion can be required
+    /// to meet; `None` for [`Kind::Hurwitz`], which it cannot.
+    pub fn worst(&self, kind: Kind) -> Option<EnvelopePoint> {
+        match kind {
+            Kind::Hurwitz => None,
+            Kind::DecayRate => Some(self.decay_rate),
+            Kind::HalfTime => Some(self.half_time()),
+            Kind::Damping => Some(self.damping),
+        }
+    }
+
+    /// The verdict on the requirement of `kind`, if one was required.
+    pub fn check_of(&self, kind: Kind) -> Option<&CoupledCheck> {
+        self.checks.iter().find(|c| c.requirement.kind == kind)
+    }
+
+    /// Whether every coupled requirement holds (proven or sampled).
+    pub fn holds(&self) -> bool {
+        self.checks.iter().all(CoupledCheck::holds)
+    }
 }
 
 impl FrontPoint {
@@ -193,6 +318,10 @@ pub struct Diagnosis {
     /// lengths that meet the requirement with the best wheel; empty
     /// otherwise.
     pub stable_cables: Vec<(f64, StableCables)>,
+    /// When the requirement is on the coupled motion (`stability.coupled`,
+    /// and `mode` means nothing): the spin axis of the best wheel, a unit
+    /// vector in body axes.
+    pub coupled_axis: Option<[f64; 3]>,
 }
 
 impl Diagnosis {

@@ -1,0 +1,335 @@
+//! A design of the coupled sizing turned into a front point: the worst
+//! decay rate and damping ratio of all eight roots over the envelope, with
+//! where they occur, and the verdict on every coupled requirement.
+//!
+//! **Along the pitch axis** the coupled polynomial is the product of
+//! Eqs. (3) and (4), its roots theirs, so a requirement on every root is
+//! proven by proving it of both quartics over the continuous envelope
+//! ([`crate::proof`]).
+//!
+//! **Off it** the requirement is *sampled*: met at every point of a grid
+//! three times denser along each axis than the sizing's, the worst point
+//! of each margin refined locally. No proof is attempted there: the
+//! degree-8 polynomial's Hurwitz minors are some `10⁻²⁴` of their terms
+//! (see [`stability::affine_family`]), and its roots cannot be enclosed one
+//! by one over boxes of any affordable size, because the longitudinal and
+//! lateral pendulum modes (both near `√(g/l)`) stay within `10⁻³`–`10⁻²`
+//! of each other over the whole envelope, and meet at isolated points.
+
+use model::coupled::{CoupledMass, SpinAxis, coupled_polynomial};
+use model::{FlightCondition, Mode, Wheel};
+use stability::affine_family::RootRegion;
+
+use crate::envelope::{self, EnvelopePoint, GridSize};
+use crate::problem::{Envelope, Range};
+use crate::proof::Outcome;
+use crate::requirement::{Kind, Requirement};
+use crate::solver::{
+    Active, CoupledCheck, CoupledReport, CoupledVerdict, FrontPoint, ModeReport, PROOF_METHOD,
+    Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Verdict, mode_reports,
+};
+
+use super::sizing::{CoupledSizing, Design};
+
+/// How much denser along each axis than the sizing's grid the grid of a
+/// sampled verdict is.
+const CERTIFY_FACTOR: usize = 3;
+
+/// How close to its bound a worst case must be to count as active.
+const ACTIVE_TOLERANCE: f64 = 1e-5;
+
+/// A design that holds on the whole envelope (proven, or sampled off the
+/// pitch axis), or where it fails (`Some((δ, l))`) or `None` when a proof
+/// could neither succeed nor fail.
+pub(crate) type Certified = Result<FrontPoint, Option<(f64, f64)>>;
+
+/// A mode's report where the mode does not exist apart: off the pitch
+/// axis the lateral and longitudinal motions are one.
+fn undefined(mode: Mode) -> ModeReport {
+    let nowhere = EnvelopePoint {
+        value: f64::NAN,
+        drag_to_weight: f64::NAN,
+        cable_length: f64::NAN,
+    };
+    ModeReport {
+        mode,
+        eta: nowhere,
+        decay_rate: nowhere,
+        damping: nowhere,
+        checks: Vec::new(),
+    }
+}
+
+/// Whether `axis` is the pitch axis, however it is written.
+pub(crate) fn along_pitch(axis: &SpinAxis) -> bool {
+    axis.unit_vector().map(f64::abs) == [0.0, 1.0, 0.0]
+}
+
+/// The worst decay rate and damping ratio found, and how many points it
+/// took.
+struct Worst {
+    decay_rate: EnvelopePoint,
+    damping: EnvelopePoint,
+    points: u64,
+}
+
+impl CoupledSizing<'_> {
+    /// The coupled motion's margins at `(δ, l)`: the decay rate in 1/s and
+    /// the least damping ratio (`−∞` both where no roots could be found).
+    fn margins_at(&self, mass: &CoupledMass, delta: f64, l: f64) -> (f64, f64) {
+        let flight = FlightCondition::new(&self.aero, delta);
+        let p = coupled_polynomial(mass, &flight, self.scales.length / l);
+        let Ok(roots) = stability::try_roots(&p) else {
+            return (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        };
+        let least = |region: RootRegion| {
+            roots
+                .iter()
+                .map(|r| region.margin(r.value))
+                .fold(f64::INFINITY, f64::min)
+        };
+        (
+            least(RootRegion::LeftOf { sigma: 0.0 }) / self.scales.time,
+            least(RootRegion::Sector { zeta: 0.0 }),
+        )
+    }
+
+    /// Both margins' worst cases on a grid `factor` times denser per axis
+    /// than the sizing's (at least 2 × 2), each refined within the cells
+    /// around its grid minimum.
+    fn worst(&self, mass: &CoupledMass, factor: usize) -> Worst {
+        let env = &self.problem.envelope;
+        let grid = self.settings.grid.denser(factor);
+        let (n, m) = (grid.drag_to_weight, grid.cable_length);
+        let at = |range: Range, i: usize, n: usize| {
+            if i + 1 == n {
+                range.hi
+            } else {
+                range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64
+            }
+        };
+        let nowhere = (f64::INFINITY, 0, 0);
+        let (mut decay, mut damping) = (nowhere, nowhere);
+        for i in 0..n {
+            let delta = at(env.drag_to_weight, i, n);
+            for j in 0..m {
+                let (d, z) = self.margins_at(mass, delta, at(env.cable_length, j, m));
+                if d < decay.0 {
+                    decay = (d, i, j);
+                }
+                if z < damping.0 {
+                    damping = (z, i, j);
+                }
+            }
+        }
+        let mut points = (n * m) as u64;
+        let mut refine = |(_, i, j): (f64, usize, usize), pick: fn((f64, f64)) -> f64| {
+            let around = |range: Range, k: usize, n: usize| Range {
+                lo: at(range, k.saturating_sub(1), n),
+                hi: at(range, (k + 1).min(n - 1), n),
+            };
+            let cells = Envelope {
+                drag_to_weight: around(env.drag_to_weight, i, n),
+                cable_length: around(env.cable_length, j, m),
+            };
+            let f = |delta: f64, l: f64| pick(self.margins_at(mass, delta, l));
+            let small = GridSize {
+                drag_to_weight: 3,
+                cable_length: 3,
+            };
+            let found = envelope::minimize_refining(&cells, small, 1, &f);
+            points += found.evaluations;
+            found.point
+        };
+        let worst = Worst {
+            decay_rate: refine(decay, |m| m.0),
+            damping: refine(damping, |m| m.1),
+            points,
+        };
+        self.count(worst.points);
+        worst
+    }
+
+    /// The sampled worst decay rate and damping ratio of `wheel` about
+    /// `axis` on the sizing's grid, for diagnoses.
+    pub fn worst_cases(&self, wheel: &Wheel, axis: &SpinAxis) -> (EnvelopePoint, EnvelopePoint) {
+        let mass = CoupledMass::in_units(
+            &self.problem.system,
+            wheel,
+            axis.unit_vector(),
+            &self.scales,
+        );
+        let worst = self.worst(&mass, 1);
+        (worst.decay_rate, worst.damping)
+    }
+
+    /// A requirement proven of both quartics, Eqs. (3) and (4), of a
+    /// pitch-axis wheel: of every root of the coupled motion.
+    fn prove_along_pitch(
+        &self,
+        wheel: &Wheel,
+        requirement: &Requirement,
+        at: &dyn Fn(f64, f64) -> EnvelopePoint,
+    ) -> CoupledVerdict {
+        let design = self.prover.enclose(wheel);
+        let region = requirement.region(&self.scales);
+        let mut boxes = 0;
+        for mode in Mode::ALL {
+            let report = self.prover.prove(mode, &design, &region);
+            self.record_proof(report.boxes);
+            boxes += report.boxes;
+            match report.outcome {
+                Outcome::Proven => {}
+                Outcome::Refuted {
+                    drag_to_weight,
+                    cable_length,
+                } => return CoupledVerdict::Fails(at(drag_to_weight, cable_length)),
+                Outcome::Undecided {
+                    drag_to_weight,
+                    cable_length,
+                } => return CoupledVerdict::Unproven(at(drag_to_weight, cable_length)),
+            }
+        }
+        CoupledVerdict::Proven(Proof {
+            method: PROOF_METHOD,
+            bound: requirement.value,
+            boxes,
+        })
+    }
+
+    /// The coupled report of `wheel` about `axis`: worst cases, and the
+    /// verdict on every coupled requirement.
+    pub fn coupled_report(&self, wheel: &Wheel, axis: &SpinAxis) -> CoupledReport {
+        let e = axis.unit_vector();
+        let (tilt_to_yaw, tilt_to_roll) = axis.tilt_angles();
+        let mass = CoupledMass::in_units(&self.problem.system, wheel, e, &self.scales);
+        let worst = self.worst(&mass, CERTIFY_FACTOR);
+        let mut checks = Vec::new();
+        for r in &self.requirements {
+            let requirement = r.requirement;
+            let (found, pick): (EnvelopePoint, fn((f64, f64)) -> f64) = match requirement.kind {
+                Kind::Damping => (worst.damping, |m| m.1),
+                _ => (worst.decay_rate, |m| m.0),
+            };
+            let at = |delta: f64, l: f64| EnvelopePoint {
+                value: requirement.express(pick(self.margins_at(&mass, delta, l))),
+                drag_to_weight: delta,
+                cable_length: l,
+            };
+            let sampled = EnvelopePoint {
+                value: requirement.express(found.value),
+                ..found
+            };
+            let verdict = if !requirement.met_by(sampled.value) {
+                CoupledVerdict::Fails(sampled)
+            } else if along_pitch(axis) {
+                self.prove_along_pitch(wheel, &requirement, &at)
+            } else {
+                CoupledVerdict::Sampled(Sampled {
+                    method: SAMPLED_METHOD,
+                    worst: sampled,
+                    points: worst.points,
+                })
+            };
+            checks.push(CoupledCheck {
+                requirement,
+                verdict,
+            });
+        }
+        CoupledReport {
+            axis: e,
+            tilt_to_yaw,
+            tilt_to_roll,
+            decay_rate: worst.decay_rate,
+            damping: worst.damping,
+            checks,
+        }
+    }
+
+    /// The front point of a design: its coupled report and, along the
+    /// pitch axis, the two modes' reports, every requirement proven. A
+    /// requirement that fails gives the point where it does, to be
+    /// learned; one neither proven nor refuted gives `Err(None)`.
+    pub fn front_point(&self, d: &Design) -> Certified {
+        let bounds = &self.problem.wheel;
+        let wheel = d.wheel(bounds.shape);
+        let coupled = self.coupled_report(&wheel, &d.axis);
+        let (lateral, longitudinal) = if along_pitch(&d.axis) {
+            let (lateral, longitudinal, _) = mode_reports(self.problem, &wheel);
+            (lateral, longitudinal)
+        } else {
+            (undefined(Mode::Lateral), undefined(Mode::Longitudinal))
+        };
+        if let Some(check) = coupled.checks.iter().find(|check| !check.holds()) {
+            return Err(match check.verdict {
+                CoupledVerdict::Fails(at) => Some((at.drag_to_weight, at.cable_length)),
+                _ => None,
+            });
+        }
+        if let Some(check) = lateral
+            .checks
+            .iter()
+            .chain(&longitudinal.checks)
+            .find(|check| !check.met())
+        {
+            return Err(match check.verdict {
+                Verdict::Fails(at) => Some((at.drag_to_weight, at.cable_length)),
+                _ => None,
+            });
+        }
+        let binding = |requirements: Vec<Requirement>, worst: &dyn Fn(Kind) -> f64| {
+            requirements.iter().any(|r| {
+                let scale = r.value.abs().max(f64::MIN_POSITIVE);
+                (worst(r.kind) - r.value).abs() <= ACTIVE_TOLERANCE * scale
+            })
+        };
+        let of = |checks: &[RequirementCheck]| checks.iter().map(|c| c.requirement).collect();
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(b.abs()).max(1e-300);
+        let mut active = Vec::new();
+        let coupled_requirements = coupled.checks.iter().map(|c| c.requirement).collect();
+        if binding(coupled_requirements, &|kind| {
+            coupled.worst(kind).map_or(f64::NAN, |p| p.value)
+        }) {
+            active.push(Active::CoupledMargin);
+        }
+        if binding(of(&lateral.checks), &|kind| lateral.worst(kind).value) {
+            active.push(Active::LateralMargin);
+        }
+        if binding(of(&longitudinal.checks), &|kind| {
+            longitudinal.worst(kind).value
+        }) {
+            active.push(Active::LongitudinalMargin);
+        }
+        if close(wheel.radius, d.radius_limit) {
+            active.push(Active::MaxRadius);
+        } else if close(wheel.radius, bounds.radius.lo) {
+            active.push(Active::MinRadius);
+        }
+        if wheel.spin > 0.0 && close(wheel.tip_speed(), bounds.max_tip_speed) {
+            active.push(Active::MaxTipSpeed);
+        }
+        if close(wheel.fraction, bounds.weight_fraction.lo) {
+            active.push(Active::MinFraction);
+        } else if close(wheel.fraction, bounds.weight_fraction.hi) {
+            active.push(Active::MaxFraction);
+        }
+        let (yaw_limit, roll_limit) = self.space.at_limits(&d.coords);
+        if yaw_limit {
+            active.push(Active::TiltToYawLimit);
+        }
+        if roll_limit {
+            active.push(Active::TiltToRollLimit);
+        }
+        let mass = self.problem.system.mass(&wheel);
+        Ok(FrontPoint {
+            wheel,
+            wheel_weight: wheel.fraction * self.problem.system.load.weight,
+            angular_momentum: mass.h,
+            spin_energy: mass.spin_energy(),
+            lateral,
+            longitudinal,
+            active,
+            coupled: Some(coupled),
+        })
+    }
+}

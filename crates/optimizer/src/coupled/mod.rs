@@ -1,0 +1,293 @@
+//! Sizing a wheel whose spin axis is a design variable, against
+//! requirements on the coupled motion (`stability.coupled`): Eqs. (1) and
+//! (2) together, one polynomial of degree 8 ([`model::coupled`]).
+//!
+//! The front is an ε-constraint sweep over the wheel's weight, as for the
+//! pitch axis ([`crate::solver`]). At each weight:
+//!
+//! * **spin**, exactly: at fixed radius and axis the polynomial is affine
+//!   in `H²`, so the spins meeting each requirement at an envelope point
+//!   are a finite union of intervals, from the boundary crossings of its
+//!   roots ([`stability::affine_family`]); the least spin in their
+//!   intersection is the cheapest ([`sizing`]);
+//! * **radius and tilt angles**, searched: a grid of the free angles, then
+//!   a compass search, continued from the neighbouring weight ([`search`]).
+//!   The front is therefore reported as searched, not proven globally
+//!   optimal ([`crate::solver::Optimality::Searched`]);
+//! * **envelope**, by the exchange method: the searches see the points
+//!   found critical so far, each answer is checked on a grid and every
+//!   point it misses learned;
+//! * **certificate**, by proof: every coupled requirement is proven over
+//!   the continuous envelope ([`crate::proof::Prover::prove_coupled`]),
+//!   on other threads while the sweep goes on; a design whose proof finds
+//!   a counterexample is solved again with it learned, one that cannot be
+//!   decided is left out.
+//!
+//! The lightest wheel is the least weight at which some radius and axis
+//! needs no more than the tip speed's spin, found by a scan upward from
+//! the lightest allowed and bisection.
+
+mod axes;
+mod certify;
+mod search;
+mod sizing;
+
+use std::sync::Mutex;
+use std::sync::atomic::Ordering;
+use std::time::Instant;
+
+use model::{Mode, SpinAxis, Wheel};
+
+use crate::envelope::EnvelopePoint;
+use crate::problem::Problem;
+use crate::requirement::Kind;
+use crate::solver::{
+    CoupledReport, Diagnosis, FrontPoint, Info, Optimality, Progress, Solution, SolveSettings,
+    Status,
+};
+
+use search::Objective;
+use sizing::{CoupledSizing, Design};
+
+/// Times the lightest wheel is sought again after its certificate found a
+/// point the sizing had missed.
+const LIGHTEST_ROUNDS: usize = 8;
+
+/// Spins at which the diagnosis of an infeasible problem tries the
+/// heaviest wheel, evenly in `x = (ω1/ω_tip)²`.
+const DIAGNOSIS_SPINS: usize = 16;
+
+/// Whether a problem is sized here: its axis is not the pitch axis, or it
+/// states requirements on the coupled motion.
+pub fn applies(problem: &Problem) -> bool {
+    !problem.wheel.axis.is_pitch() || problem.stability.coupled.is_some()
+}
+
+fn info(sizing: &CoupledSizing, started: Instant, critical_points: usize) -> Info {
+    Info {
+        seconds: started.elapsed().as_secs_f64(),
+        margin_evaluations: sizing.evaluations.load(Ordering::Relaxed),
+        proof_boxes: sizing.proof_boxes.load(Ordering::Relaxed),
+        proofs: sizing.proofs.load(Ordering::Relaxed),
+        critical_points: critical_points as u64,
+    }
+}
+
+/// The Pareto front of a problem with a free or tilted spin axis, or
+/// coupled requirements.
+pub(crate) fn solve(
+    problem: &Problem,
+    settings: &SolveSettings,
+    progress: &dyn Progress,
+) -> Solution {
+    let started = Instant::now();
+    let sizing = CoupledSizing::new(problem, settings);
+    let mut set = sizing.corners();
+    // The lightest wheel's certificate is checked at once: a point its
+    // dense check finds failing raises the lightest weight.
+    let mut first = None;
+    for _ in 0..LIGHTEST_ROUNDS {
+        let Some(lightest) = sizing.lightest(&mut set) else {
+            break;
+        };
+        match sizing.front_point(&lightest) {
+            Ok(point) => {
+                first = Some((lightest, point));
+                break;
+            }
+            Err(Some((delta, l))) => {
+                if !sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l)) {
+                    break;
+                }
+            }
+            Err(None) => break,
+        }
+    }
+    eprintln!("TIMING lightest {:.3} evals {}", started.elapsed().as_secs_f64(), sizing.evaluations.load(Ordering::Relaxed));
+    let Some((lightest, lightest_point)) = first else {
+        let diagnosis = diagnose(&sizing, &set);
+        return Solution {
+            status: Status::Infeasible(diagnosis),
+            points: Vec::new(),
+            optimality: Optimality::Searched,
+            info: info(&sizing, started, set.len()),
+        };
+    };
+    let fractions = crate::solver::sweep(
+        lightest.fraction,
+        problem.wheel.weight_fraction.hi,
+        settings.points,
+    );
+    let total = 2 * fractions.len();
+    let steps = Mutex::new(0usize);
+    let step = || {
+        let mut done = steps.lock().expect("no panics hold the lock");
+        *done += 1;
+        progress.step(*done, total);
+    };
+    let proven: Mutex<Vec<(usize, certify::Certified)>> =
+        Mutex::new(vec![(0, Ok(lightest_point))]);
+    let mut designs: Vec<(usize, Design)> = vec![(0, lightest)];
+    step();
+    step();
+    // Each weight is searched on the points that decided its neighbour.
+    let mut deciding = sizing.deciding(&set, &lightest);
+    rayon::scope(|scope| {
+        let mut last = Some(lightest);
+        for (index, &w) in fractions.iter().enumerate().skip(1) {
+            let design = sizing.design_at(&mut deciding, w, last.map(|d| d.coords));
+            for &p in &deciding {
+                sizing.learn(&mut set, p);
+            }
+            if let Some(d) = &design {
+                deciding = sizing.deciding(&deciding, d);
+            }
+            step();
+            let Some(d) = design else {
+                step();
+                continue;
+            };
+            // ε-constraint: a heavier wheel that needs no less energy is
+            // dominated.
+            if last.is_some_and(|l| d.energy() >= l.energy()) {
+                step();
+                continue;
+            }
+            last = Some(d);
+            designs.push((index, d));
+            let (sizing, proven, step) = (&sizing, &proven, &step);
+            scope.spawn(move |_| {
+                let point = sizing.front_point(&d);
+                proven
+                    .lock()
+                    .expect("no panics hold the lock")
+                    .push((index, point));
+                step();
+            });
+        }
+    });
+    eprintln!("TIMING sweep {:.3} evals {}", started.elapsed().as_secs_f64(), sizing.evaluations.load(Ordering::Relaxed));
+    let mut points: Vec<(usize, FrontPoint)> = Vec::new();
+    for (index, result) in proven.into_inner().expect("no panics hold the lock") {
+        match result {
+            Ok(point) => points.push((index, point)),
+            Err(at) => {
+                let Some(&(_, d)) = designs.iter().find(|(i, _)| *i == index) else {
+                    continue;
+                };
+                if let Some((delta, l)) = at {
+                    sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l));
+                }
+                if let Some(repaired) = sizing.design_at(&mut set, d.fraction, Some(d.coords))
+                    && let Ok(point) = sizing.front_point(&repaired)
+                {
+                    points.push((index, point));
+                }
+            }
+        }
+    }
+    points.sort_by_key(|&(index, _)| index);
+    // A repaired point that needs more energy than a heavier one is
+    // dominated after all.
+    let mut kept: Vec<FrontPoint> = Vec::new();
+    for (_, point) in points.into_iter().rev() {
+        if kept
+            .last()
+            .is_none_or(|heavier| point.spin_energy > heavier.spin_energy)
+        {
+            kept.push(point);
+        }
+    }
+    kept.reverse();
+    Solution {
+        status: Status::Optimal,
+        points: kept,
+        optimality: Optimality::Searched,
+        info: info(&sizing, started, set.len()),
+    }
+}
+
+/// Why no design exists: the heaviest wheel at the radius and axis that
+/// came closest to the tip speed, at the spin where its worst failing
+/// requirement comes closest to being met (sampled).
+fn diagnose(sizing: &CoupledSizing, set: &[sizing::Point]) -> Diagnosis {
+    let w = sizing.problem.wheel.weight_fraction.hi;
+    let closest = sizing
+        .search(set, w, Objective::SpinRatio, None)
+        .or_else(|| sizing.evaluate(set, w, [1.0, 0.0, 0.0]));
+    let shape = sizing.problem.wheel.shape;
+    let requirement = sizing.requirements[0].requirement;
+    let mut best: Option<(f64, EnvelopePoint, Wheel, SpinAxis, Kind)> = None;
+    if let Some(d) = closest {
+        for k in 0..=DIAGNOSIS_SPINS {
+            let x = k as f64 / DIAGNOSIS_SPINS as f64;
+            let wheel = Design { x_min: x, ..d }.wheel(shape);
+            let (decay, damping) = sizing.worst_cases(&wheel, &d.axis);
+            for r in &sizing.requirements {
+                let required = r.requirement;
+                let worst = if required.kind == Kind::Damping {
+                    damping
+                } else {
+                    decay
+                };
+                let value = required.express(worst.value);
+                if required.met_by(value) {
+                    continue;
+                }
+                // Shortfall relative to the requirement, larger is better.
+                let score = if required.kind.larger_is_better() {
+                    value / required.value.max(f64::MIN_POSITIVE)
+                } else {
+                    required.value / value
+                };
+                if best.is_none_or(|b| score > b.0) {
+                    best = Some((
+                        score,
+                        EnvelopePoint { value, ..worst },
+                        wheel,
+                        d.axis,
+                        required.kind,
+                    ));
+                }
+            }
+        }
+    }
+    let (worst, wheel, axis, kind) = match best {
+        Some((_, worst, wheel, axis, kind)) => (worst, wheel, axis, kind),
+        None => (
+            EnvelopePoint {
+                value: f64::NAN,
+                drag_to_weight: f64::NAN,
+                cable_length: f64::NAN,
+            },
+            Wheel::none(),
+            SpinAxis::Pitch,
+            requirement.kind,
+        ),
+    };
+    let requirement = sizing
+        .requirements
+        .iter()
+        .map(|r| r.requirement)
+        .find(|r| r.kind == kind)
+        .unwrap_or(requirement);
+    Diagnosis {
+        mode: Mode::Lateral,
+        requirement,
+        worst,
+        best_value: worst.value,
+        best_wheel: wheel,
+        stable_cables: Vec::new(),
+        coupled_axis: Some(axis.unit_vector()),
+    }
+}
+
+/// The coupled report of one wheel about one axis, for `check`: worst
+/// cases and a verdict on every coupled requirement of the problem.
+pub fn check_coupled(problem: &Problem, wheel: &Wheel, axis: &SpinAxis) -> (CoupledReport, Info) {
+    let started = Instant::now();
+    let settings = SolveSettings::for_problem(problem);
+    let sizing = CoupledSizing::new(problem, &settings);
+    let report = sizing.coupled_report(wheel, axis);
+    (report, info(&sizing, started, 0))
+}
