@@ -149,9 +149,12 @@ pub fn front_slopes_of(points: &[(f64, f64)]) -> Vec<Option<f64>> {
 }
 
 /// Every constraint a front point can have active, by its name in files.
-pub const CONSTRAINTS: [Active; 7] = [
+pub const CONSTRAINTS: [Active; 10] = [
     Active::LateralMargin,
     Active::LongitudinalMargin,
+    Active::CoupledMargin,
+    Active::TiltToYawLimit,
+    Active::TiltToRollLimit,
     Active::MaxRadius,
     Active::MinRadius,
     Active::MaxTipSpeed,
@@ -310,6 +313,13 @@ pub fn multipliers(
                 out.push(Multiplier {
                     name: constraint.name().to_owned(),
                     value: slope,
+                });
+                continue;
+            }
+            Active::CoupledMargin | Active::TiltToYawLimit | Active::TiltToRollLimit => {
+                out.push(Multiplier {
+                    name: constraint.name().to_owned(),
+                    value: Err("not measured for a design of the coupled sizing"),
                 });
                 continue;
             }

@@ -8,7 +8,10 @@ use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
 use optimizer::sensitivity::{CONSTRAINTS, front_slopes, requirement_name, slacks};
-use optimizer::{Active, Diagnosis, FrontPoint, ModeReport, Optimality, Solution, Status};
+use optimizer::{
+    Active, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, ModeReport, Optimality, Solution,
+    Status,
+};
 use serde::Serialize;
 
 pub use crate::diagnosis::diagnosis_message;
@@ -96,6 +99,100 @@ struct PointRecord {
     slack: BTreeMap<String, f64>,
     /// The front's local slope `dE/dW1` (`null` for a one-point front).
     de_dw1: Option<f64>,
+    /// The spin axis, a unit vector in body axes (x forward, y starboard,
+    /// z down); only when the problem has `wheel.axis` or
+    /// `stability.coupled`, like the three fields after it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axis: Option<[f64; 3]>,
+    /// Its tilt from the pitch axis toward yaw, degrees.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_to_yaw: Option<f64>,
+    /// Its tilt toward roll, degrees.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_to_roll: Option<f64>,
+    /// The coupled motion's worst cases and the verdicts on its
+    /// requirements.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    coupled: Option<CoupledRecord>,
+}
+
+/// The worst cases of all eight roots of the coupled motion over the
+/// envelope, sampled, each with how its requirement was met.
+#[derive(Serialize)]
+struct CoupledRecord {
+    damping: CoupledKindRecord,
+    decay_rate: CoupledKindRecord,
+    half_time: CoupledKindRecord,
+    /// The requirements on the coupled motion, by kind.
+    required: BTreeMap<&'static str, f64>,
+}
+
+/// One worst case of the coupled motion, and how its requirement was met
+/// when it was required: `"proven"` (along the pitch axis, of both
+/// quartics over the continuous envelope, with its bound) or `"sampled"`
+/// (met at every point evaluated, not proven).
+#[derive(Serialize)]
+struct CoupledKindRecord {
+    value: f64,
+    drag_to_weight: f64,
+    airspeed: f64,
+    cable_length: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    method: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proof: Option<ProofRecord>,
+    /// Envelope points evaluated by a sampled verdict.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    points: Option<u64>,
+}
+
+impl CoupledRecord {
+    fn new(system: &SlungLoad, report: &CoupledReport) -> Self {
+        let kind_record = |kind: Kind| {
+            let worst = report
+                .worst(kind)
+                .expect("the coupled motion has every kind but hurwitz");
+            let (method, proof, points) = match report.check_of(kind).map(|c| c.verdict) {
+                Some(CoupledVerdict::Proven(proof)) => {
+                    let (lower_bound, upper_bound) = if kind.larger_is_better() {
+                        (Some(proof.bound), None)
+                    } else {
+                        (None, Some(proof.bound))
+                    };
+                    let record = ProofRecord {
+                        method: proof.method,
+                        lower_bound,
+                        upper_bound,
+                        boxes: proof.boxes,
+                    };
+                    (Some("proven"), Some(record), None)
+                }
+                Some(CoupledVerdict::Sampled(sampled)) => {
+                    (Some(sampled.method), None, Some(sampled.points))
+                }
+                _ => (None, None, None),
+            };
+            CoupledKindRecord {
+                value: worst.value,
+                drag_to_weight: worst.drag_to_weight,
+                airspeed: system.airspeed(worst.drag_to_weight),
+                cable_length: worst.cable_length,
+                method,
+                proof,
+                points,
+            }
+        };
+        CoupledRecord {
+            damping: kind_record(Kind::Damping),
+            decay_rate: kind_record(Kind::DecayRate),
+            half_time: kind_record(Kind::HalfTime),
+            required: report
+                .checks
+                .iter()
+                .map(|c| (c.requirement.kind.name(), c.requirement.value))
+                .collect(),
+        }
+    }
 }
 
 /// A mode's worst cases over the envelope and the proofs of its
@@ -314,10 +411,12 @@ pub(crate) fn constraint_unit(units: Units, constraint: Active) -> &'static str 
     match constraint {
         Active::MaxRadius | Active::MinRadius => units.length(),
         Active::MaxTipSpeed => units.speed(),
+        Active::TiltToYawLimit | Active::TiltToRollLimit => "deg",
         Active::MaxFraction
         | Active::MinFraction
         | Active::LateralMargin
-        | Active::LongitudinalMargin => "",
+        | Active::LongitudinalMargin
+        | Active::CoupledMargin => "",
     }
 }
 
@@ -326,7 +425,16 @@ pub(crate) fn constraint_unit(units: Units, constraint: Active) -> &'static str 
 fn slack_units(units: Units) -> BTreeMap<String, &'static str> {
     let limits = CONSTRAINTS
         .into_iter()
-        .filter(|c| !matches!(c, Active::LateralMargin | Active::LongitudinalMargin))
+        .filter(|c| {
+            !matches!(
+                c,
+                Active::LateralMargin
+                    | Active::LongitudinalMargin
+                    | Active::CoupledMargin
+                    | Active::TiltToYawLimit
+                    | Active::TiltToRollLimit
+            )
+        })
         .map(|c| (c.name().to_owned(), constraint_unit(units, c)));
     let requirements = Mode::ALL.into_iter().flat_map(|mode| {
         Kind::ALL
@@ -360,6 +468,13 @@ impl PointRecord {
             .map(|slack| (slack.name, slack.value))
             .collect(),
             de_dw1,
+            axis: point.coupled.as_ref().map(|c| c.axis),
+            tilt_to_yaw: point.coupled.as_ref().map(|c| c.tilt_to_yaw),
+            tilt_to_roll: point.coupled.as_ref().map(|c| c.tilt_to_roll),
+            coupled: point
+                .coupled
+                .as_ref()
+                .map(|c| CoupledRecord::new(system, c)),
         }
     }
 }

@@ -68,6 +68,12 @@ fn columns(problem: &Problem) -> Vec<Column<'_>> {
         column("ω1 [rad/s]", |p| p.wheel.spin),
         column(format!("tip [{}]", units.speed()), |p| p.wheel.tip_speed()),
         column(format!("E [{}]", units.energy()), |p| p.spin_energy),
+    ];
+    if !problem.wheel.axis.is_pitch() || problem.stability.coupled.is_some() {
+        columns.extend(coupled_columns(problem));
+        return columns;
+    }
+    columns.extend(vec![
         column("lateral η", |p| p.lateral.eta.value),
         column("at D/W", |p| p.lateral.eta.drag_to_weight),
         column(format!("U0 [{}]", units.airspeed()), move |p| {
@@ -79,7 +85,7 @@ fn columns(problem: &Problem) -> Vec<Column<'_>> {
         column("lateral ζ", |p| p.lateral.damping.value),
         column("lateral t½ [s]", |p| p.lateral.half_time().value),
         column("longitudinal η", |p| p.longitudinal.eta.value),
-    ];
+    ]);
     let shown = [
         (Mode::Lateral, Kind::Hurwitz),
         (Mode::Lateral, Kind::Damping),
@@ -103,6 +109,36 @@ fn columns(problem: &Problem) -> Vec<Column<'_>> {
         }
     }
     columns
+}
+
+/// The columns of a coupled sizing: the tilt angles, and the coupled
+/// motion's worst decay rate (with where) and damping ratio.
+fn coupled_columns(problem: &Problem) -> Vec<Column<'_>> {
+    let units = problem.system.units;
+    fn coupled(p: &FrontPoint) -> Option<&optimizer::CoupledReport> {
+        p.coupled.as_ref()
+    }
+    let nan = f64::NAN;
+    vec![
+        column("a [deg]", move |p| {
+            coupled(p).map_or(nan, |c| c.tilt_to_yaw)
+        }),
+        column("b [deg]", move |p| {
+            coupled(p).map_or(nan, |c| c.tilt_to_roll)
+        }),
+        column("coupled σ [1/s]", move |p| {
+            coupled(p).map_or(nan, |c| c.decay_rate.value)
+        }),
+        column("at D/W", move |p| {
+            coupled(p).map_or(nan, |c| c.decay_rate.drag_to_weight)
+        }),
+        column(format!("l [{}]", units.length()), move |p| {
+            coupled(p).map_or(nan, |c| c.decay_rate.cable_length)
+        }),
+        column("coupled ζ", move |p| {
+            coupled(p).map_or(nan, |c| c.damping.value)
+        }),
+    ]
 }
 
 /// The first line of a table: the problem's name and its unit system.

@@ -128,7 +128,10 @@ mod tests {
 
     #[test]
     fn magnitudes_fold_into_the_range_and_keep_its_sign() {
-        let both = Angle::new(Range { lo: -10.0, hi: 30.0 });
+        let both = Angle::new(Range {
+            lo: -10.0,
+            hi: 30.0,
+        });
         assert_eq!((both.least, both.most), (0.0, 30.0));
         assert_eq!(both.at(0.5), 15.0);
         let negative = Angle::new(Range {

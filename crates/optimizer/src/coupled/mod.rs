@@ -103,7 +103,6 @@ pub(crate) fn solve(
             Err(None) => break,
         }
     }
-    eprintln!("TIMING lightest {:.3} evals {}", started.elapsed().as_secs_f64(), sizing.evaluations.load(Ordering::Relaxed));
     let Some((lightest, lightest_point)) = first else {
         let diagnosis = diagnose(&sizing, &set);
         return Solution {
@@ -125,8 +124,7 @@ pub(crate) fn solve(
         *done += 1;
         progress.step(*done, total);
     };
-    let proven: Mutex<Vec<(usize, certify::Certified)>> =
-        Mutex::new(vec![(0, Ok(lightest_point))]);
+    let proven: Mutex<Vec<(usize, certify::Certified)>> = Mutex::new(vec![(0, Ok(lightest_point))]);
     let mut designs: Vec<(usize, Design)> = vec![(0, lightest)];
     step();
     step();
@@ -166,7 +164,6 @@ pub(crate) fn solve(
             });
         }
     });
-    eprintln!("TIMING sweep {:.3} evals {}", started.elapsed().as_secs_f64(), sizing.evaluations.load(Ordering::Relaxed));
     let mut points: Vec<(usize, FrontPoint)> = Vec::new();
     for (index, result) in proven.into_inner().expect("no panics hold the lock") {
         match result {

@@ -92,7 +92,6 @@ impl CoupledSizing<'_> {
             if found.1.is_finite() {
                 return found.0;
             }
-            eprintln!("DEBUG fallback to grid");
         }
         let (best, step) = self.grid(&eval);
         let start = best.0.map(|d| d.coords)?;
@@ -141,14 +140,10 @@ impl CoupledSizing<'_> {
                 .run();
         }
         let found = best.into_inner();
-        let e1 = self.evaluations.load(std::sync::atomic::Ordering::Relaxed);
-        let r = match found.0 {
+        match found.0 {
             Some(d) => self.compass(eval, d.coords, found, step / 8.0, objective),
             None => found,
-        };
-        let e2 = self.evaluations.load(std::sync::atomic::Ordering::Relaxed);
-        eprintln!("DEBUG refine {objective:?} compass evals {} value {:.6e} -> {:.6e}", e2 - e1, found.1, r.1);
-        r
+        }
     }
 
     /// The best of a grid of the free angles at the largest radius, or of
@@ -235,13 +230,9 @@ impl CoupledSizing<'_> {
         start: Option<Coords>,
     ) -> Option<Design> {
         let mut start = start;
-        for round in 0..EXCHANGE_ROUNDS {
-            let e0 = self.evaluations.load(std::sync::atomic::Ordering::Relaxed);
+        for _ in 0..EXCHANGE_ROUNDS {
             let d = self.search(set, fraction, Objective::Energy, start)?;
-            let e1 = self.evaluations.load(std::sync::atomic::Ordering::Relaxed);
-            let learned = self.sampled_check(set, &d);
-            eprintln!("DEBUG w {fraction:.4} round {round} set {} search evals {} learned {learned}", set.len(), e1 - e0);
-            if !learned {
+            if !self.sampled_check(set, &d) {
                 return Some(d);
             }
             start = Some(d.coords);
@@ -315,12 +306,7 @@ impl CoupledSizing<'_> {
     /// The first weight above `from` (scanning to the heaviest allowed)
     /// with a design within the tip speed on `set`; `below` becomes the
     /// last weight without one.
-    fn raise(
-        &self,
-        set: &[Point],
-        from: f64,
-        below: &mut Option<f64>,
-    ) -> Option<(f64, Coords)> {
+    fn raise(&self, set: &[Point], from: f64, below: &mut Option<f64>) -> Option<(f64, Coords)> {
         let top = self.problem.wheel.weight_fraction.hi;
         *below = Some(from);
         for k in 1..=WEIGHT_SCAN {
@@ -349,7 +335,11 @@ impl CostFunction for Simplexed<'_> {
     fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
         let mut c = self.start;
         for (&k, &v) in self.free.iter().zip(x) {
-            c[k] = if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 };
+            c[k] = if v.is_finite() {
+                v.clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
         }
         let found = (self.eval)(c);
         let value = found.1;

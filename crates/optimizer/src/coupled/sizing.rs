@@ -75,9 +75,7 @@ fn root_region(region: &Region) -> RootRegion {
 fn tightened(region: RootRegion, by: f64) -> RootRegion {
     let more = |x: f64| x + by * (x + 1e-3);
     match region {
-        RootRegion::LeftOf { sigma } => RootRegion::LeftOf {
-            sigma: more(sigma),
-        },
+        RootRegion::LeftOf { sigma } => RootRegion::LeftOf { sigma: more(sigma) },
         RootRegion::Sector { zeta } => RootRegion::Sector { zeta: more(zeta) },
     }
 }
@@ -232,10 +230,7 @@ impl<'a> CoupledSizing<'a> {
         let bounds = &self.problem.wheel;
         let axis = self.space.axis(&coords);
         let e = axis.unit_vector();
-        let radius_limit = bounds
-            .radius
-            .hi
-            .min(system.load.max_wheel_radius_about(e));
+        let radius_limit = bounds.radius.hi.min(system.load.max_wheel_radius_about(e));
         if radius_limit < bounds.radius.lo {
             return None;
         }
@@ -250,8 +245,8 @@ impl<'a> CoupledSizing<'a> {
         let tip = CoupledMass::in_units(system, &at_tip, e, &self.scales);
         let rest = CoupledMass { h: [0.0; 3], ..tip };
         let tip_momentum2: f64 = tip.h.iter().map(|c| c * c).sum();
-        let pitch_modes = axis == SpinAxis::Pitch
-            && !(self.lateral.is_empty() && self.longitudinal.is_empty());
+        let pitch_modes =
+            axis == SpinAxis::Pitch && !(self.lateral.is_empty() && self.longitudinal.is_empty());
         let inertias = family::inertias(system, bounds.shape, fraction, radius, &self.scales);
         let mut spins = SpinSet::up_to(SPIN_CAP);
         for p in set {
@@ -321,9 +316,7 @@ impl<'a> CoupledSizing<'a> {
                     (0.0, if lo == 0.0 { 0.0 } else { -1.0 })
                 }
             });
-            spins.intersect_with(&SpinSet::from_intervals(
-                in_x.filter(|&(lo, hi)| lo <= hi),
-            ));
+            spins.intersect_with(&SpinSet::from_intervals(in_x.filter(|&(lo, hi)| lo <= hi)));
         }
         spins
     }
@@ -422,7 +415,10 @@ impl<'a> CoupledSizing<'a> {
         let mut learned = false;
         for (k, &(margin, i, j)) in lowest.iter().enumerate() {
             let around = |range: (f64, f64), c: usize, n: usize| {
-                let (a, b) = (lerp(range, c.saturating_sub(1), n), lerp(range, (c + 1).min(n - 1), n));
+                let (a, b) = (
+                    lerp(range, c.saturating_sub(1), n),
+                    lerp(range, (c + 1).min(n - 1), n),
+                );
                 Range {
                     lo: a.min(b),
                     hi: a.max(b),
@@ -445,9 +441,15 @@ impl<'a> CoupledSizing<'a> {
             self.count(refined.evaluations);
             let at = refined.point;
             if at.value < 0.0 {
-                learned |= self.learn(set, self.point(at.drag_to_weight, self.scales.length / at.cable_length));
+                learned |= self.learn(
+                    set,
+                    self.point(at.drag_to_weight, self.scales.length / at.cable_length),
+                );
             } else if margin < 0.0 {
-                learned |= self.learn(set, self.point(lerp(self.delta, i, n), lerp(self.inverse_length, j, m)));
+                learned |= self.learn(
+                    set,
+                    self.point(lerp(self.delta, i, n), lerp(self.inverse_length, j, m)),
+                );
             }
         }
         for (delta, u) in missed.into_iter().flatten() {

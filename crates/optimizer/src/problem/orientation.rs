@@ -97,7 +97,9 @@ pub(super) fn read_axis(wheel: &Section) -> Result<AxisBounds, ProblemError> {
     let expected = "\"pitch\", a direction [ex, ey, ez] or a table \
                     { tilt_to_yaw = [lo, hi], tilt_to_roll = [lo, hi] } (degrees)";
     let bounds = match field.value {
-        Value::String(_) => field.one_of(&["pitch"], |name| name).map(|_| AxisBounds::Pitch)?,
+        Value::String(_) => field
+            .one_of(&["pitch"], |name| name)
+            .map(|_| AxisBounds::Pitch)?,
         Value::Array(_) => {
             let [ex, ey, ez] = field.elements("[ex, ey, ez]")?;
             let direction = [ex.number()?, ey.number()?, ez.number()?];
@@ -131,11 +133,10 @@ pub(super) fn read_axis(wheel: &Section) -> Result<AxisBounds, ProblemError> {
                     Ok(range)
                 }
             };
-            if tilt.optional("tilt_to_yaw").is_none() && tilt.optional("tilt_to_roll").is_none()
-            {
-                return Err(field.error(
-                    "expected at least one of tilt_to_yaw, tilt_to_roll, found none",
-                ));
+            if tilt.optional("tilt_to_yaw").is_none() && tilt.optional("tilt_to_roll").is_none() {
+                return Err(
+                    field.error("expected at least one of tilt_to_yaw, tilt_to_roll, found none")
+                );
             }
             AxisBounds::Tilt {
                 tilt_to_yaw: angle("tilt_to_yaw")?,
@@ -150,7 +151,10 @@ pub(super) fn read_axis(wheel: &Section) -> Result<AxisBounds, ProblemError> {
         AxisBounds::Tilt {
             tilt_to_yaw,
             tilt_to_roll,
-        } if [tilt_to_yaw, tilt_to_roll].iter().all(|r| r.lo == 0.0 && r.hi == 0.0) => {
+        } if [tilt_to_yaw, tilt_to_roll]
+            .iter()
+            .all(|r| r.lo == 0.0 && r.hi == 0.0) =>
+        {
             AxisBounds::Pitch
         }
         other => other,

@@ -89,6 +89,42 @@ pub struct Design {
     pub modes: Vec<ModeSummary>,
     /// Names of the constraints that hold with equality.
     pub active: Vec<&'static str>,
+    /// The spin axis and the coupled motion's worst cases, when the
+    /// problem has `wheel.axis` or `stability.coupled`.
+    pub coupled: Option<CoupledSummary>,
+}
+
+/// A design's spin axis and the worst cases of its coupled motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoupledSummary {
+    /// The unit vector in body axes.
+    pub axis: [f64; 3],
+    /// Tilt toward yaw and toward roll, degrees.
+    pub tilts: (f64, f64),
+    /// Each kind's sampled worst case, what is required of it, and how it
+    /// was met: `"proven"` or `"sampled"` (`None` when not required).
+    pub margins: Vec<(Kind, EnvelopePoint, Option<f64>, Option<&'static str>)>,
+}
+
+fn coupled_summary(report: &optimizer::CoupledReport) -> CoupledSummary {
+    let margins = [Kind::DecayRate, Kind::HalfTime, Kind::Damping]
+        .into_iter()
+        .filter_map(|kind| {
+            let worst = report.worst(kind)?;
+            let check = report.check_of(kind);
+            let method = check.and_then(|c| match c.verdict {
+                optimizer::CoupledVerdict::Proven(_) => Some("proven"),
+                optimizer::CoupledVerdict::Sampled(s) => Some(s.method),
+                _ => None,
+            });
+            Some((kind, worst, check.map(|c| c.requirement.value), method))
+        })
+        .collect();
+    CoupledSummary {
+        axis: report.axis,
+        tilts: (report.tilt_to_yaw, report.tilt_to_roll),
+        margins,
+    }
 }
 
 impl Design {
@@ -193,11 +229,16 @@ pub fn from_solution<'a>(problem: &'a Problem, solution: &Solution) -> ReportInp
             wheel_weight: point.wheel_weight,
             angular_momentum: point.angular_momentum,
             spin_energy: point.spin_energy,
+            // Off the pitch axis the two modes are one: only the coupled
+            // motion has margins.
             modes: Mode::ALL
                 .iter()
-                .map(|&mode| mode_summary(point.mode(mode)))
+                .map(|&mode| point.mode(mode))
+                .filter(|report| !report.eta.value.is_nan())
+                .map(mode_summary)
                 .collect(),
             active: point.active.iter().map(|active| active.name()).collect(),
+            coupled: point.coupled.as_ref().map(coupled_summary),
         })
         .collect();
     ReportInput {
@@ -232,6 +273,7 @@ pub fn from_check<'a>(
             spin_energy: mass.spin_energy(),
             modes,
             active: Vec::new(),
+            coupled: None,
         }],
         requirements: requirements(problem),
         solver: None,

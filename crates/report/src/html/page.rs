@@ -9,7 +9,7 @@ use model::Mode;
 
 use super::figures::{self, detailed};
 use super::svg::escape;
-use super::{Design, ModeSummary, Outcome, ReportInput, Requirement};
+use super::{CoupledSummary, Design, ModeSummary, Outcome, ReportInput, Requirement};
 use crate::ReportError;
 use crate::text::{prose, significant, wheel_geometry};
 
@@ -322,6 +322,50 @@ fn mode_rows(input: &ReportInput, summary: &ModeSummary) -> String {
     out
 }
 
+/// The coupled motion's rows of a design's margin table: each margin's
+/// sampled worst case over all eight roots and where, what is required,
+/// and whether it was proven or only sampled.
+fn coupled_rows(input: &ReportInput, coupled: &CoupledSummary) -> String {
+    let ft = input.problem.system.units.length();
+    let mut out = String::new();
+    for &(kind, worst, required, method) in &coupled.margins {
+        let verdict = match (required, method) {
+            (Some(value), Some(method)) => format!(
+                "{} {} <span class=\"pass\">{}</span>",
+                if kind.larger_is_better() {
+                    "≥"
+                } else {
+                    "≤"
+                },
+                significant(value, 4),
+                escape(method)
+            ),
+            (Some(value), None) => format!(
+                "{} {} <span class=\"fail\">FAIL</span>",
+                if kind.larger_is_better() {
+                    "≥"
+                } else {
+                    "≤"
+                },
+                significant(value, 4)
+            ),
+            (None, _) => "—".to_owned(),
+        };
+        let _ = write!(
+            out,
+            "<tr><td>coupled</td><td>{}</td><td class=\"n\">{} {}</td><td>{verdict}</td>\
+             <td class=\"n\">{}</td><td class=\"n\">{} {ft}</td><td>{}</td></tr>",
+            kind.name(),
+            significant(worst.value, 4),
+            kind.unit(),
+            significant(worst.drag_to_weight, 4),
+            significant(worst.cable_length, 4),
+            method.unwrap_or("sampled"),
+        );
+    }
+    out
+}
+
 fn design_panel(
     input: &ReportInput,
     design: &Design,
@@ -358,6 +402,9 @@ fn design_panel(
     for summary in &design.modes {
         out.push_str(&mode_rows(input, summary));
     }
+    if let Some(coupled) = &design.coupled {
+        out.push_str(&coupled_rows(input, coupled));
+    }
     out.push_str("</table>");
     if !matches!(input.outcome, Outcome::Check { .. }) {
         let active = if design.active.is_empty() {
@@ -367,7 +414,23 @@ fn design_panel(
         };
         let _ = write!(out, "<p>Active constraints: {}</p>", escape(&active));
     }
-    if with_figures {
+    if let Some(coupled) = design
+        .coupled
+        .as_ref()
+        .filter(|c| c.axis != [0.0, 1.0, 0.0])
+    {
+        let [ex, ey, ez] = coupled.axis;
+        let _ = write!(
+            out,
+            "<p>Spin axis e = ({}, {}, {}): tilted {}° toward yaw and {}° toward roll. \
+             The figures below are drawn for pitch-axis wheels only.</p>",
+            significant(ex, 4),
+            significant(ey, 4),
+            significant(ez, 4),
+            significant(coupled.tilts.0, 4),
+            significant(coupled.tilts.1, 4),
+        );
+    } else if with_figures {
         out.push_str("<h3>Required margins over the envelope</h3><div class=\"figures\">");
         for requirement in &input.requirements {
             out.push_str(&figures::heat_map(problem, design, requirement));
