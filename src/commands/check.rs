@@ -12,6 +12,7 @@ use crate::cli::CheckArgs;
 
 pub fn run(args: CheckArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
+    super::pitch_axis_only(&problem, "check")?;
     let wheel = match (&args.from, args.point) {
         (Some(front), Some(point)) => {
             let front = read_front(front, &problem)?;

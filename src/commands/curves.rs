@@ -29,6 +29,7 @@ fn curve_rows(
 
 pub fn run(args: CurvesArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
+    super::pitch_axis_only(&problem, "curves")?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
     let n = points_in_range(args.points, 2, MAX_CURVE_POINTS)?;
     let range = &problem.envelope.drag_to_weight;

@@ -91,6 +91,20 @@ pub(crate) fn load(path: &Path) -> Result<Problem> {
     Problem::from_file(path).with_context(|| format!("{} is not a valid problem", path.display()))
 }
 
+/// Refuses a problem with a spin axis off the pitch axis or requirements
+/// on the coupled motion in a command that knows only the pitch-axis
+/// model (Eqs. (3) and (4)), rather than answer for the wrong wheel.
+pub(crate) fn pitch_axis_only(problem: &Problem, command: &str) -> Result<()> {
+    if problem.wheel.axis.is_pitch() && problem.stability.coupled.is_none() {
+        return Ok(());
+    }
+    anyhow::bail!(
+        "`{command}` supports only the pitch axis: the problem has wheel.axis off the pitch axis \
+         or stability.coupled; `solve` sizes such a wheel, and `modes --axis` or \
+         `modes --tilt-to-yaw/--tilt-to-roll` gives its coupled roots"
+    )
+}
+
 /// `out/<problem file stem>` (`out/stdin` for standard input) unless
 /// `--out` says otherwise.
 pub(crate) fn out_dir(out: &Option<PathBuf>, problem: &Path) -> PathBuf {

@@ -15,6 +15,7 @@ use crate::cli::SelectArgs;
 
 pub fn run(args: SelectArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
+    super::pitch_axis_only(&problem, "select")?;
     let source = args
         .from
         .clone()

@@ -12,6 +12,7 @@ const MAX_DURATION: f64 = 86_400.0;
 
 pub fn run(args: SimulateArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
+    super::pitch_axis_only(&problem, "simulate")?;
     let wheel = optional_wheel(&problem, &args.wheel)?;
     let (delta, cable) = flight_condition(&problem, &args.flight)?;
     if let Some(duration) = args.duration
