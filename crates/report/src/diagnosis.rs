@@ -12,6 +12,9 @@ use crate::text::prose;
 /// where in the envelope the best allowed wheel still fails, how far off it
 /// is and what would help.
 pub fn diagnosis_message(problem: &Problem, diagnosis: &Diagnosis) -> String {
+    if let Some(axis) = diagnosis.coupled_axis {
+        return coupled_shortfall(problem, diagnosis, axis);
+    }
     match diagnosis.mode {
         Mode::Longitudinal => longitudinal_floor(problem, diagnosis),
         Mode::Lateral => lateral_shortfall(problem, diagnosis),
@@ -143,6 +146,38 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
         units.force(),
         prose(wheel.radius),
         units.length(),
+        prose(diagnosis.worst.drag_to_weight),
+        prose(diagnosis.worst.cable_length),
+        units.length(),
+    )
+}
+
+/// A requirement on the coupled motion that the search met with no
+/// wheel and axis: the closest it came, sampled. The search over the
+/// radius and the axis is not exhaustive, so the words claim no more.
+fn coupled_shortfall(problem: &Problem, diagnosis: &Diagnosis, axis: [f64; 3]) -> String {
+    let units = problem.system.units;
+    let wheel = &diagnosis.best_wheel;
+    let requirement = &diagnosis.requirement;
+    let what = requirement.kind.describe();
+    let [ex, ey, ez] = axis.map(prose);
+    let tilt = if problem.wheel.axis.is_pitch() {
+        " Allow the axis to tilt (wheel.axis = { tilt_to_yaw = [lo, hi], tilt_to_roll = [lo, hi] }),"
+    } else {
+        " Allow wider tilt angles,"
+    };
+    format!(
+        "infeasible: no allowed wheel and spin axis was found that gives the coupled motion a \
+         {what} {}: the closest, sampled, is a worst-case {what} of {} (wheel {} {}, radius {} {}, \
+         {} rad/s, spin axis ({ex}, {ey}, {ez})), at D/W {}, cable {} {}.{tilt} a heavier \
+         wheel, a larger radius or a higher tip speed, or fly longer cables.",
+        bound_in_words(requirement),
+        value_in_words(requirement.kind, diagnosis.best_value),
+        prose(wheel.fraction * problem.system.load.weight),
+        units.force(),
+        prose(wheel.radius),
+        units.length(),
+        prose(wheel.spin),
         prose(diagnosis.worst.drag_to_weight),
         prose(diagnosis.worst.cable_length),
         units.length(),

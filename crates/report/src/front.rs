@@ -502,7 +502,11 @@ impl DiagnosisRecord {
                 .collect()
         });
         DiagnosisRecord {
-            mode: diagnosis.mode.name(),
+            mode: if diagnosis.coupled_axis.is_some() {
+                "coupled"
+            } else {
+                diagnosis.mode.name()
+            },
             kind: diagnosis.requirement.kind.name(),
             drag_to_weight: diagnosis.worst.drag_to_weight,
             airspeed: problem.system.airspeed(diagnosis.worst.drag_to_weight),
