@@ -26,7 +26,7 @@ use super::sizing::{CoupledSizing, Design, Point};
 /// Points of the grid along each free angle.
 const ANGLE_GRID: usize = 7;
 /// The compass search stops at this step, in coordinates of `[0, 1]`.
-const FINEST_STEP: f64 = 1e-5;
+const FINEST_STEP: f64 = 1e-4;
 /// Its first step from a neighbour's optimum.
 const NEIGHBOUR_STEP: f64 = 1.0 / 32.0;
 /// Iterations of Nelder–Mead.
