@@ -284,7 +284,7 @@ fn unknown_nested_key() {
     assert_message(
         &text,
         "wheel.radious: unknown key; expected one of shape, radius, weight_fraction, wheel_fraction, \
-         max_tip_speed",
+         max_tip_speed, axis",
     );
 }
 
