@@ -185,6 +185,10 @@ pub struct CheckArgs {
         allow_negative_numbers = true
     )]
     pub point: Option<i128>,
+    /// The spin axis, for a problem with wheel.axis or stability.coupled
+    /// (with --from, the point's own axis is used).
+    #[command(flatten)]
+    pub axis: AxisArgs,
     /// Print JSON: { "wheel": {…}, "lateral": {…}, "longitudinal": {…}, "limits": […], "pass": … }.
     #[arg(long)]
     pub json: bool,

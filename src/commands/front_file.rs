@@ -27,6 +27,8 @@ pub struct FrontDesign {
     pub spin_energy: f64,
     /// The constraints active at it.
     pub active: Vec<Active>,
+    /// Its spin axis, when the front records one (`axis`).
+    pub axis: Option<[f64; 3]>,
 }
 
 /// A front read from `front.json`.
@@ -126,6 +128,22 @@ fn design(problem: &Problem, point: &Value) -> Result<FrontDesign> {
         wheel_weight: number("wheel_weight")?,
         spin_energy: number("spin_energy")?,
         active,
+        axis: match point.get("axis") {
+            None => None,
+            Some(axis) => {
+                let components: Vec<f64> = axis
+                    .as_array()
+                    .context("axis is not an array")?
+                    .iter()
+                    .map(|c| c.as_f64().context("axis holds a non-number"))
+                    .collect::<Result<_>>()?;
+                Some(
+                    <[f64; 3]>::try_from(components.as_slice())
+                        .ok()
+                        .context("axis does not have three components")?,
+                )
+            }
+        },
     })
 }
 

@@ -210,6 +210,7 @@ mod tests {
                 },
                 wheel_weight,
                 spin_energy,
+                axis: None,
                 active: Vec::new(),
             })
             .collect()

@@ -3,10 +3,10 @@
 //! worst case and where it occurs, and every limit of the file's `[wheel]`
 //! section: the `check` command.
 
-use model::Wheel;
+use model::{SpinAxis, Wheel};
 
-use crate::problem::Problem;
-use crate::solver::{Info, ModeReport, mode_reports};
+use crate::problem::{AxisBounds, Problem};
+use crate::solver::{CoupledReport, Info, ModeReport, mode_reports};
 
 /// A limit of the problem's `[wheel]` section that a design breaks.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,6 +30,11 @@ pub struct CheckReport {
     pub longitudinal: ModeReport,
     /// Limits of the file's `[wheel]` section the design breaks.
     pub limits: Vec<LimitViolation>,
+    /// The spin axis and the coupled motion, for a problem with
+    /// `wheel.axis` or `stability.coupled` ([`check_coupled_design`]).
+    /// Off the pitch axis `lateral` and `longitudinal` then hold no values
+    /// (NaN) and no requirements.
+    pub coupled: Option<CoupledReport>,
     /// What the check cost.
     pub info: Info,
 }
@@ -37,7 +42,10 @@ pub struct CheckReport {
 impl CheckReport {
     /// Whether every requirement is proven and every limit kept.
     pub fn pass(&self) -> bool {
-        self.lateral.met() && self.longitudinal.met() && self.limits.is_empty()
+        self.lateral.met()
+            && self.longitudinal.met()
+            && self.limits.is_empty()
+            && self.coupled.as_ref().is_none_or(CoupledReport::holds)
     }
 }
 
@@ -91,6 +99,76 @@ pub fn check_design(problem: &Problem, wheel: &Wheel) -> CheckReport {
         lateral,
         longitudinal,
         limits: limit_violations(problem, wheel),
+        coupled: None,
+        info,
+    }
+}
+
+/// Checks one design spinning about `axis`, for a problem with
+/// `wheel.axis` or `stability.coupled`: every coupled requirement proven
+/// (along the pitch axis) or sampled (off it), the coupled worst cases,
+/// along the pitch axis also both modes as [`check_design`] does, and the
+/// limits, with the radius that fits in the box about `axis` and the
+/// file's tilt ranges.
+pub fn check_coupled_design(problem: &Problem, wheel: &Wheel, axis: &SpinAxis) -> CheckReport {
+    let (report, coupled_info) = crate::coupled::check_coupled(problem, wheel, axis);
+    let pitch = crate::coupled::along_pitch(axis);
+    let (lateral, longitudinal, info) = if pitch {
+        mode_reports(problem, wheel)
+    } else {
+        let (lateral, longitudinal) = crate::coupled::undefined_modes();
+        (lateral, longitudinal, coupled_info)
+    };
+    let info = if pitch {
+        Info {
+            seconds: info.seconds + coupled_info.seconds,
+            margin_evaluations: info.margin_evaluations + coupled_info.margin_evaluations,
+            proof_boxes: info.proof_boxes + coupled_info.proof_boxes,
+            proofs: info.proofs + coupled_info.proofs,
+            critical_points: info.critical_points,
+        }
+    } else {
+        info
+    };
+    let mut limits = limit_violations(problem, wheel);
+    let fits = problem
+        .system
+        .load
+        .max_wheel_radius_about(axis.unit_vector());
+    if wheel.radius > fits && !limits.iter().any(|l| l.key == "wheel.radius") {
+        limits.push(LimitViolation {
+            key: "wheel.radius",
+            value: wheel.radius,
+            bound: fits,
+            upper: true,
+        });
+    }
+    if let AxisBounds::Tilt {
+        tilt_to_yaw,
+        tilt_to_roll,
+    } = problem.wheel.axis
+    {
+        let (a, b) = axis.tilt_angles();
+        for (key, angle, range) in [
+            ("wheel.axis.tilt_to_yaw", a, tilt_to_yaw),
+            ("wheel.axis.tilt_to_roll", b, tilt_to_roll),
+        ] {
+            if angle < range.lo || angle > range.hi {
+                let upper = angle > range.hi;
+                limits.push(LimitViolation {
+                    key,
+                    value: angle,
+                    bound: if upper { range.hi } else { range.lo },
+                    upper,
+                });
+            }
+        }
+    }
+    CheckReport {
+        lateral,
+        longitudinal,
+        limits,
+        coupled: Some(report),
         info,
     }
 }

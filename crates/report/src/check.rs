@@ -6,7 +6,7 @@ use optimizer::check::CheckReport;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
-use optimizer::{ModeReport, RequirementCheck, Verdict};
+use optimizer::{CoupledReport, CoupledVerdict, ModeReport, RequirementCheck, Verdict};
 use serde::Serialize;
 
 use crate::front::{ModeRecord, WheelRecord};
@@ -23,6 +23,49 @@ struct CheckFile {
     limits: Vec<LimitRecord>,
     pass: bool,
     units_of: crate::front::UnitsOf,
+    /// The spin axis and the coupled motion, as in a `front.json` point,
+    /// with the verdict on every coupled requirement.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axis: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_to_yaw: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_to_roll: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    coupled: Option<CheckedCoupled>,
+}
+
+#[derive(Serialize)]
+struct CheckedCoupled {
+    #[serde(flatten)]
+    worst: crate::front::CoupledRecord,
+    checks: Vec<CheckRecord>,
+    pass: bool,
+}
+
+fn checked_coupled(system: &SlungLoad, report: &CoupledReport) -> CheckedCoupled {
+    CheckedCoupled {
+        worst: crate::front::CoupledRecord::new(system, report),
+        checks: report
+            .checks
+            .iter()
+            .map(|c| {
+                let (verdict, at) = match &c.verdict {
+                    CoupledVerdict::Proven(_) => ("proven", None),
+                    CoupledVerdict::Sampled(_) => ("sampled", None),
+                    CoupledVerdict::Fails(at) => ("fails", Some(point(system, at))),
+                    CoupledVerdict::Unproven(at) => ("unproven", Some(point(system, at))),
+                };
+                CheckRecord {
+                    kind: c.requirement.kind.name(),
+                    required: c.requirement.value,
+                    verdict,
+                    at,
+                }
+            })
+            .collect(),
+        pass: report.holds(),
+    }
 }
 
 #[derive(Serialize)]
@@ -37,7 +80,8 @@ struct CheckedMode {
 struct CheckRecord {
     kind: &'static str,
     required: f64,
-    /// `"proven"`, `"fails"` or `"unproven"`.
+    /// `"proven"`, `"sampled"` (a coupled requirement off the pitch axis),
+    /// `"fails"` or `"unproven"`.
     verdict: &'static str,
     /// Where it fails or could not be decided, with the margin there.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -123,6 +167,13 @@ pub fn check_json(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Vec
             .collect(),
         pass: report.pass(),
         units_of: crate::front::UnitsOf::new(problem.system.units),
+        axis: report.coupled.as_ref().map(|c| c.axis),
+        tilt_to_yaw: report.coupled.as_ref().map(|c| c.tilt_to_yaw),
+        tilt_to_roll: report.coupled.as_ref().map(|c| c.tilt_to_roll),
+        coupled: report
+            .coupled
+            .as_ref()
+            .map(|c| checked_coupled(&problem.system, c)),
     };
     let mut json = serde_json::to_vec_pretty(&file).expect("plain structs serialise to JSON");
     json.push(b'\n');
@@ -134,6 +185,7 @@ fn limit_unit(units: Units, key: &str) -> &'static str {
     match key {
         "wheel.radius" => units.length(),
         "wheel.max_tip_speed" => units.speed(),
+        "wheel.axis.tilt_to_yaw" | "wheel.axis.tilt_to_roll" => "°",
         _ => "",
     }
 }
@@ -143,6 +195,8 @@ fn limited_quantity(key: &str) -> &'static str {
     match key {
         "wheel.radius" => "radius",
         "wheel.max_tip_speed" => "tip speed ω1·r",
+        "wheel.axis.tilt_to_yaw" => "tilt toward yaw",
+        "wheel.axis.tilt_to_roll" => "tilt toward roll",
         _ => "wheel fraction W1/W",
     }
 }
@@ -201,7 +255,12 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
             number(p.cable_length)
         )
     };
-    for report in [&report.lateral, &report.longitudinal] {
+    // Off the pitch axis neither mode exists apart: only the coupled
+    // motion is reported.
+    let modes = [&report.lateral, &report.longitudinal]
+        .into_iter()
+        .filter(|m| !m.eta.value.is_nan());
+    for report in modes {
         let mode = report.mode.name();
         for check in &report.checks {
             let r = &check.requirement;
@@ -257,6 +316,9 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
             at(&report.decay_rate),
         );
     }
+    if let Some(coupled) = &report.coupled {
+        out += &coupled_text(coupled, &at);
+    }
     for limit in &report.limits {
         let unit = limit_unit(units, limit.key);
         out += &format!(
@@ -268,10 +330,83 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
             with_unit(limit.bound, unit)
         );
     }
-    out += if report.pass() {
-        "the design passes: every requirement proven over the continuous envelope, every limit kept\n"
-    } else {
+    let sampled = report.coupled.as_ref().is_some_and(|c| {
+        c.checks
+            .iter()
+            .any(|check| matches!(check.verdict, CoupledVerdict::Sampled(_)))
+    });
+    out += if !report.pass() {
         "the design FAILS\n"
+    } else if sampled {
+        "the design passes: every requirement met (on the coupled motion sampled, not proven), \
+         every limit kept\n"
+    } else {
+        "the design passes: every requirement proven over the continuous envelope, every limit kept\n"
     };
+    out
+}
+
+/// The coupled motion's lines of `check`'s text: the axis, each coupled
+/// requirement's verdict (proven, sampled or failing), the worst cases.
+fn coupled_text(coupled: &CoupledReport, at: &dyn Fn(&EnvelopePoint) -> String) -> String {
+    let [ex, ey, ez] = coupled.axis.map(number);
+    let mut out = format!(
+        "spin axis     ({ex}, {ey}, {ez}): tilted {}° toward yaw, {}° toward roll\n",
+        number(coupled.tilt_to_yaw),
+        number(coupled.tilt_to_roll)
+    );
+    for check in &coupled.checks {
+        let r = &check.requirement;
+        let sign = if r.kind.larger_is_better() {
+            "≥"
+        } else {
+            "≤"
+        };
+        let required = format!(
+            "{} {sign} {}",
+            r.kind.name(),
+            with_unit(r.value, r.kind.unit())
+        );
+        let verdict = match &check.verdict {
+            CoupledVerdict::Proven(proof) => format!(
+                "pass, proven over the continuous envelope of both quartics ({} bound {}, {} boxes)",
+                if r.kind.larger_is_better() {
+                    "lower"
+                } else {
+                    "upper"
+                },
+                with_unit(proof.bound, r.kind.unit()),
+                proof.boxes
+            ),
+            CoupledVerdict::Sampled(sampled) => format!(
+                "pass, sampled (not proven) at {} envelope points: worst {} {}",
+                sampled.points,
+                with_unit(sampled.worst.value, r.kind.unit()),
+                at(&sampled.worst)
+            ),
+            CoupledVerdict::Fails(p) => {
+                format!("FAIL: {} {}", with_unit(p.value, r.kind.unit()), at(p))
+            }
+            CoupledVerdict::Unproven(p) => format!(
+                "FAIL: not proven, and not refuted either, near {} {}",
+                with_unit(p.value, r.kind.unit()),
+                at(p)
+            ),
+        };
+        out += &format!("{:<13} {required}: {verdict}\n", "coupled");
+    }
+    out += &format!(
+        "{:<13} worst (sampled): ζ {} {}\n",
+        "coupled",
+        number(coupled.damping.value),
+        at(&coupled.damping)
+    );
+    let indent = " ".repeat(13 + " worst (sampled):".len());
+    out += &format!(
+        "{indent} σ {} (t½ {}) {}\n",
+        with_unit(coupled.decay_rate.value, Kind::DecayRate.unit()),
+        with_unit(coupled.half_time().value, Kind::HalfTime.unit()),
+        at(&coupled.decay_rate),
+    );
     out
 }

@@ -119,7 +119,7 @@ struct PointRecord {
 /// The worst cases of all eight roots of the coupled motion over the
 /// envelope, sampled, each with how its requirement was met.
 #[derive(Serialize)]
-struct CoupledRecord {
+pub(crate) struct CoupledRecord {
     damping: CoupledKindRecord,
     decay_rate: CoupledKindRecord,
     half_time: CoupledKindRecord,
@@ -147,7 +147,7 @@ struct CoupledKindRecord {
 }
 
 impl CoupledRecord {
-    fn new(system: &SlungLoad, report: &CoupledReport) -> Self {
+    pub(crate) fn new(system: &SlungLoad, report: &CoupledReport) -> Self {
         let kind_record = |kind: Kind| {
             let worst = report
                 .worst(kind)

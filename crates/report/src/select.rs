@@ -263,6 +263,7 @@ mod tests {
             lateral: point.lateral.clone(),
             longitudinal: point.longitudinal.clone(),
             limits: Vec::new(),
+            coupled: None,
             info: optimizer::Info::default(),
         };
         let slacks = vec![Slack {

@@ -45,7 +45,7 @@ pub(crate) type Certified = Result<FrontPoint, Option<(f64, f64)>>;
 
 /// A mode's report where the mode does not exist apart: off the pitch
 /// axis the lateral and longitudinal motions are one.
-fn undefined(mode: Mode) -> ModeReport {
+pub(crate) fn undefined(mode: Mode) -> ModeReport {
     let nowhere = EnvelopePoint {
         value: f64::NAN,
         drag_to_weight: f64::NAN,

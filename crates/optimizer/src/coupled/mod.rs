@@ -29,6 +29,8 @@
 
 mod axes;
 mod certify;
+
+pub(crate) use certify::along_pitch;
 mod search;
 mod sizing;
 
@@ -42,8 +44,8 @@ use crate::envelope::EnvelopePoint;
 use crate::problem::Problem;
 use crate::requirement::Kind;
 use crate::solver::{
-    CoupledReport, Diagnosis, FrontPoint, Info, Optimality, Progress, Solution, SolveSettings,
-    Status,
+    CoupledReport, Diagnosis, FrontPoint, Info, ModeReport, Optimality, Progress, Solution,
+    SolveSettings, Status,
 };
 
 use search::Objective;
@@ -287,4 +289,12 @@ pub fn check_coupled(problem: &Problem, wheel: &Wheel, axis: &SpinAxis) -> (Coup
     let sizing = CoupledSizing::new(problem, &settings);
     let report = sizing.coupled_report(wheel, axis);
     (report, info(&sizing, started, 0))
+}
+
+/// Both modes' reports off the pitch axis, where neither exists apart.
+pub(crate) fn undefined_modes() -> (ModeReport, ModeReport) {
+    (
+        certify::undefined(Mode::Lateral),
+        certify::undefined(Mode::Longitudinal),
+    )
 }

@@ -259,6 +259,7 @@ pub fn from_check<'a>(
     let mass = problem.system.mass(wheel);
     let modes = [&report.lateral, &report.longitudinal]
         .into_iter()
+        .filter(|report| !report.eta.value.is_nan())
         .map(mode_summary)
         .collect();
     ReportInput {
@@ -273,7 +274,7 @@ pub fn from_check<'a>(
             spin_energy: mass.spin_energy(),
             modes,
             active: Vec::new(),
-            coupled: None,
+            coupled: report.coupled.as_ref().map(coupled_summary),
         }],
         requirements: requirements(problem),
         solver: None,
