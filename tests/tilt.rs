@@ -21,7 +21,7 @@
 mod common;
 
 use model::coupled::{CoupledMass, SpinAxis, coupled_characteristic};
-use model::quartic::longitudinal_quartic;
+use model::quartic::{lateral_quartic, longitudinal_quartic};
 use model::{Wheel, WheelShape};
 use nalgebra::{Complex, DMatrix};
 use optimizer::problem::{AxisBounds, Problem};
@@ -149,14 +149,53 @@ fn the_example_is_infeasible_along_the_pitch_axis_and_feasible_tilted() {
     assert_eq!(tilted.points.len(), problem.front.points);
 }
 
+/// The least decay rate each coupled requirement of `problem` allows, and
+/// the least damping ratio: `(σ, ζ)`, a half time `t½` asking for
+/// `σ = ln 2/t½`.
+fn required_floors(problem: &Problem) -> (f64, f64) {
+    let mut floors = (0.0f64, 0.0f64);
+    for r in &problem.stability.coupled.as_ref().unwrap().list {
+        match r.kind.name() {
+            "decay_rate" => floors.0 = floors.0.max(r.value),
+            "half_time" => floors.0 = floors.0.max(std::f64::consts::LN_2 / r.value),
+            "damping" => floors.1 = floors.1.max(r.value),
+            other => panic!("{other} is not a coupled requirement"),
+        }
+    }
+    floors
+}
+
 #[test]
 fn every_tilted_front_point_meets_its_requirement_on_a_dense_grid() {
     let problem = tilted();
-    let required = required_decay_rate(&problem);
-    let settings = SolveSettings::for_problem(&problem);
-    let solution = solve(&problem, &settings, &|_, _| {}).unwrap();
+    assert!(required_decay_rate(&problem) > 0.0);
+    verify_front(&problem);
+}
+
+#[test]
+fn a_tilted_front_under_damping_and_half_time_meets_both_on_a_dense_grid() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let line = text
+        .lines()
+        .find(|line| line.starts_with("coupled = "))
+        .unwrap();
+    let edited = text.replace(line, "coupled = { half_time = 4000.0, damping = 0.0001 }");
+    let mut problem = Problem::from_toml_str(&edited).unwrap();
+    assert_eq!(problem.stability.coupled.as_ref().unwrap().list.len(), 2);
+    problem.front.points = 6;
+    verify_front(&problem);
+}
+
+/// Solves `problem` and checks every point of its front.json against
+/// companion-matrix roots on a 61 × 61 grid: each coupled requirement met,
+/// the reported worst decay rate the value at its reported place, the
+/// axis that of the reported angles, the front non-dominated.
+fn verify_front(problem: &Problem) {
+    let (floor_decay, floor_damping) = required_floors(problem);
+    let settings = SolveSettings::for_problem(problem);
+    let solution = solve(problem, &settings, &|_, _| {}).unwrap();
     let json: serde_json::Value =
-        serde_json::from_slice(&report::front_json(&problem, &solution)).unwrap();
+        serde_json::from_slice(&report::front_json(problem, &solution)).unwrap();
     let points = json["points"].as_array().unwrap();
     assert!(points.len() >= 2);
     let AxisBounds::Tilt {
@@ -204,23 +243,36 @@ fn every_tilted_front_point_meets_its_requirement_on_a_dense_grid() {
         // The dense grid: 61 × 61, against the solver's own 3 × denser
         // than its sizing grid, refined near its worst cells.
         let n = 61;
-        let mut worst = f64::INFINITY;
+        let (mut worst, mut least_damping) = (f64::INFINITY, f64::INFINITY);
         for i in 0..n {
             let delta = along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i);
             for j in 0..n {
                 let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
-                worst = worst.min(at(delta, l).0);
+                let (decay, damping, _) = at(delta, l);
+                worst = worst.min(decay);
+                least_damping = least_damping.min(damping);
             }
         }
         assert!(
-            worst >= required,
-            "point {k}: decay rate {worst} on the dense grid, required {required}"
+            worst >= floor_decay,
+            "point {k}: decay rate {worst} on the dense grid, required {floor_decay}"
         );
-        let reported = &p["coupled"]["decay_rate"];
+        assert!(
+            least_damping >= floor_damping,
+            "point {k}: damping {least_damping} on the dense grid, required {floor_damping}"
+        );
+        let required = p["coupled"]["required"].as_object().unwrap();
         assert_eq!(
-            reported["method"], "sampled",
-            "point {k}: off the pitch axis"
+            required.len(),
+            problem.stability.coupled.as_ref().unwrap().list.len()
         );
+        for kind in required.keys() {
+            assert_eq!(
+                p["coupled"][kind]["method"], "sampled",
+                "point {k}: {kind} off the pitch axis"
+            );
+        }
+        let reported = &p["coupled"]["decay_rate"];
         let (value, delta, l) = (
             number(&reported["value"]),
             number(&reported["drag_to_weight"]),
@@ -266,6 +318,180 @@ fn the_coupled_polynomial_is_the_same_for_either_sign_of_each_tilt() {
                 assert!(
                     (x - y).abs() <= 1e-12 * scale,
                     "a {a}, b {b} against signs {sa}, {sb}: {base:?} vs {other:?}"
+                );
+            }
+        }
+    }
+}
+
+/// The tilted example with its axis fixed along the pitch axis, as a file.
+fn pitch_variant(dir: &std::path::Path) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let axis_line = text
+        .lines()
+        .find(|line| line.starts_with("axis = "))
+        .unwrap();
+    let path = dir.join("pitch.toml");
+    std::fs::write(&path, text.replace(axis_line, "axis = \"pitch\"")).unwrap();
+    path
+}
+
+#[test]
+fn the_command_line_solves_checks_and_refuses_tilted_problems() {
+    let dir = common::scratch("tilt-cli");
+    let out = dir.join("front");
+    let solved = common::run(&[
+        "solve",
+        TILTED,
+        "--quiet",
+        "--points",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(solved.status.code(), Some(0), "{}", common::stderr(&solved));
+    let front = out.join("front.json");
+    let front_arg = front.to_str().unwrap();
+    // A point of the front, checked about its own axis: met, and said to
+    // be sampled, not proven.
+    let checked = common::run(&[
+        "check",
+        TILTED,
+        "--from",
+        front_arg,
+        "--point",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        checked.status.code(),
+        Some(0),
+        "{}",
+        common::stderr(&checked)
+    );
+    let text = common::stdout(&checked);
+    assert!(text.contains("sampled (not proven)"), "{text}");
+    assert!(
+        !text.contains("proven over the continuous envelope"),
+        "{text}"
+    );
+    // The same wheel tilted beyond the file's range breaks a limit.
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&front).unwrap()).unwrap();
+    let p = &json["points"][1];
+    let number = |key: &str| p[key].as_f64().unwrap().to_string();
+    let (w, r, s) = (
+        number("wheel_fraction"),
+        number("radius"),
+        number("spin_rate"),
+    );
+    let beyond = common::run(&[
+        "check",
+        TILTED,
+        "--wheel-fraction",
+        &w,
+        "--radius",
+        &r,
+        "--spin",
+        &s,
+        "--tilt-to-roll",
+        "45",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(beyond.status.code(), Some(1));
+    assert!(common::stdout(&beyond).contains("limit wheel.axis.tilt_to_roll"));
+    // Tilt ranges do not say which axis to check; nothing is written.
+    let bare = dir.join("bare");
+    let unsaid = common::run(&[
+        "check",
+        TILTED,
+        "--wheel-fraction",
+        &w,
+        "--radius",
+        &r,
+        "--spin",
+        &s,
+        "--out",
+        bare.to_str().unwrap(),
+    ]);
+    assert_eq!(unsaid.status.code(), Some(2));
+    assert!(common::stderr(&unsaid).contains("--tilt-to-yaw"));
+    assert!(!bare.exists());
+    // Commands that know only the pitch-axis model refuse the problem.
+    for command in [
+        vec!["select", TILTED, "--lightest", "--from", front_arg],
+        vec!["curves", TILTED, "--out", bare.to_str().unwrap()],
+    ] {
+        let refused = common::run(&command);
+        assert_eq!(refused.status.code(), Some(2), "{command:?}");
+        assert!(
+            common::stderr(&refused).contains("wheel.axis"),
+            "{command:?}"
+        );
+    }
+    assert!(!bare.exists());
+    // Along the pitch axis the requirement cannot be met: exit 1, and the
+    // diagnosis speaks of the coupled motion.
+    let pitch = pitch_variant(&dir);
+    let infeasible = common::run(&[
+        "solve",
+        pitch.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        dir.join("pitch").to_str().unwrap(),
+    ]);
+    assert_eq!(infeasible.status.code(), Some(1));
+    let said = common::stderr(&infeasible) + &common::stdout(&infeasible);
+    assert!(said.contains("coupled motion"), "{said}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn along_the_pitch_axis_a_coupled_requirement_is_proven() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let axis = text.lines().find(|l| l.starts_with("axis = ")).unwrap();
+    let coupled = text.lines().find(|l| l.starts_with("coupled = ")).unwrap();
+    let edited = text
+        .replace(axis, "axis = \"pitch\"")
+        .replace(coupled, "coupled = { decay_rate = 0.000001 }");
+    let mut problem = Problem::from_toml_str(&edited).unwrap();
+    problem.front.points = 5;
+    let settings = SolveSettings::for_problem(&problem);
+    let solution = solve(&problem, &settings, &|_, _| {}).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_slice(&report::front_json(&problem, &solution)).unwrap();
+    let points = json["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    let env = problem.envelope;
+    for (k, p) in points.iter().enumerate() {
+        assert_eq!(p["axis"], serde_json::json!([0.0, 1.0, 0.0]));
+        let decay = &p["coupled"]["decay_rate"];
+        assert_eq!(decay["method"], "proven", "point {k}");
+        let bound = decay["proof"]["lower_bound"].as_f64().unwrap();
+        assert!(bound >= 1e-6, "point {k}: proven bound {bound}");
+        // Both quartics' roots on a dense grid stay above the proven bound.
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: p["wheel_fraction"].as_f64().unwrap(),
+            radius: p["radius"].as_f64().unwrap(),
+            spin: p["spin_rate"].as_f64().unwrap(),
+        };
+        let mass = problem.system.mass(&wheel);
+        let n = 41;
+        for i in 0..n {
+            let flight =
+                problem
+                    .system
+                    .flight(along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i));
+            for j in 0..n {
+                let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
+                let longitudinal = roots_summary(&longitudinal_quartic(&mass, &flight, l)).0;
+                let lateral = roots_summary(&lateral_quartic(&mass, &flight, l)).0;
+                assert!(
+                    longitudinal.min(lateral) >= bound,
+                    "point {k}: decay rate {} below the proven {bound}",
+                    longitudinal.min(lateral)
                 );
             }
         }

@@ -35,8 +35,15 @@ use super::sizing::{CoupledSizing, Design};
 /// sampled verdict is.
 const CERTIFY_FACTOR: usize = 3;
 
-/// How close to its bound a worst case must be to count as active.
+/// How close to its bound a worst case must be to count as active,
+/// relatively, plus [`ACTIVE_ABSOLUTE`].
 const ACTIVE_TOLERANCE: f64 = 1e-5;
+
+/// The absolute part of the active tolerance: ten times the absolute part
+/// of the design margin (10⁻⁹ in the load's units, about 10⁻⁹ of a damping
+/// ratio or a decay rate in 1/s), which alone puts a small requirement's
+/// design further than [`ACTIVE_TOLERANCE`] from it.
+const ACTIVE_ABSOLUTE: f64 = 1e-8;
 
 /// A design that holds on the whole envelope (proven, or sampled off the
 /// pitch axis), or where it fails (`Some((δ, l))`) or `None` when a proof
@@ -279,8 +286,8 @@ impl CoupledSizing<'_> {
         }
         let binding = |requirements: Vec<Requirement>, worst: &dyn Fn(Kind) -> f64| {
             requirements.iter().any(|r| {
-                let scale = r.value.abs().max(f64::MIN_POSITIVE);
-                (worst(r.kind) - r.value).abs() <= ACTIVE_TOLERANCE * scale
+                (worst(r.kind) - r.value).abs()
+                    <= ACTIVE_TOLERANCE * r.value.abs() + ACTIVE_ABSOLUTE
             })
         };
         let of = |checks: &[RequirementCheck]| checks.iter().map(|c| c.requirement).collect();
