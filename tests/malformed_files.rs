@@ -14,7 +14,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use optimizer::error::ProblemError;
-use optimizer::problem::{Problem, Range};
+use optimizer::problem::{AxisBounds, Problem, Range};
 use optimizer::requirement::Kind;
 
 mod common;
@@ -530,7 +530,13 @@ fn assert_trustworthy(problem: &Problem, text: &str, mutation: &Mutation) {
     assert_range(&problem.envelope.cable_length, true, "cable", &context);
     let w = &problem.wheel;
     assert_range(&w.radius, true, "radius", &context);
-    assert!(w.radius.hi <= load.max_wheel_radius(), "{}", context());
+    // A tilted wheel must fit at some allowed axis at its least radius;
+    // larger ones are limited axis by axis as they are sized.
+    let fits = w.axis.largest_radius(load);
+    match w.axis {
+        AxisBounds::Tilt { .. } => assert!(w.radius.lo <= fits, "{}", context()),
+        _ => assert!(w.radius.hi <= fits, "{}", context()),
+    }
     assert_range(&w.weight_fraction, false, "fraction", &context);
     assert!(
         w.weight_fraction.lo >= 0.0 && w.weight_fraction.hi < 1.0,
@@ -542,8 +548,17 @@ fn assert_trustworthy(problem: &Problem, text: &str, mutation: &Mutation) {
         "{}",
         context()
     );
-    for requirements in [&problem.stability.lateral, &problem.stability.longitudinal] {
-        assert!(!requirements.list.is_empty(), "{}", context());
+    // With requirements on the coupled motion, the modes' own may be absent.
+    let coupled = problem.stability.coupled.as_ref();
+    for requirements in [&problem.stability.lateral, &problem.stability.longitudinal]
+        .into_iter()
+        .chain(coupled)
+    {
+        assert!(
+            !requirements.list.is_empty() || coupled.is_some(),
+            "{}",
+            context()
+        );
         for requirement in &requirements.list {
             let x = requirement.value;
             let ok = match requirement.kind {

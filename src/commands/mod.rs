@@ -100,8 +100,8 @@ pub(crate) fn pitch_axis_only(problem: &Problem, command: &str) -> Result<()> {
     }
     anyhow::bail!(
         "`{command}` supports only the pitch axis: the problem has wheel.axis off the pitch axis \
-         or stability.coupled; `solve` sizes such a wheel, and `modes --axis` or \
-         `modes --tilt-to-yaw/--tilt-to-roll` gives its coupled roots"
+         or stability.coupled; `solve` sizes such a wheel, `check` checks one, and \
+         `modes --axis` or `modes --tilt-to-yaw/--tilt-to-roll` gives its coupled roots"
     )
 }
 

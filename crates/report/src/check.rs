@@ -257,9 +257,11 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
     };
     // Off the pitch axis neither mode exists apart: only the coupled
     // motion is reported.
-    let modes = [&report.lateral, &report.longitudinal]
-        .into_iter()
-        .filter(|m| !m.eta.value.is_nan());
+    let modes = if crate::html::off_pitch(report.coupled.as_ref()) {
+        Vec::new()
+    } else {
+        vec![&report.lateral, &report.longitudinal]
+    };
     for report in modes {
         let mode = report.mode.name();
         for check in &report.checks {

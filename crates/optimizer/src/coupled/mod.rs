@@ -11,17 +11,17 @@
 //!   roots ([`stability::affine_family`]); the least spin in their
 //!   intersection is the cheapest ([`sizing`]);
 //! * **radius and tilt angles**, searched: a grid of the free angles, then
-//!   a compass search, continued from the neighbouring weight ([`search`]).
-//!   The front is therefore reported as searched, not proven globally
-//!   optimal ([`crate::solver::Optimality::Searched`]);
+//!   Nelder–Mead and a compass search, continued from the neighbouring
+//!   weight ([`search`]). The front is therefore reported as searched, not
+//!   proven globally optimal ([`crate::solver::Optimality::Searched`]);
 //! * **envelope**, by the exchange method: the searches see the points
 //!   found critical so far, each answer is checked on a grid and every
 //!   point it misses learned;
-//! * **certificate**, by proof: every coupled requirement is proven over
-//!   the continuous envelope ([`crate::proof::Prover::prove_coupled`]),
-//!   on other threads while the sweep goes on; a design whose proof finds
-//!   a counterexample is solved again with it learned, one that cannot be
-//!   decided is left out.
+//! * **certificate** ([`certify`]), on other threads while the sweep goes
+//!   on: along the pitch axis every coupled requirement is proven over the
+//!   continuous envelope, of both quartics; off it, it is only sampled, on
+//!   a denser grid. A design whose certificate finds a failing point is
+//!   solved again with it learned; one that cannot be decided is left out.
 //!
 //! The lightest wheel is the least weight at which some radius and axis
 //! needs no more than the tip speed's spin, found by a scan upward from

@@ -106,6 +106,11 @@ pub struct CoupledSummary {
     pub margins: Vec<(Kind, EnvelopePoint, Option<f64>, Option<&'static str>)>,
 }
 
+/// Whether a design spins off the pitch axis, where its two modes are one.
+pub(crate) fn off_pitch(coupled: Option<&optimizer::CoupledReport>) -> bool {
+    coupled.is_some_and(|c| c.axis != [0.0, 1.0, 0.0])
+}
+
 fn coupled_summary(report: &optimizer::CoupledReport) -> CoupledSummary {
     let margins = [Kind::DecayRate, Kind::HalfTime, Kind::Damping]
         .into_iter()
@@ -231,12 +236,14 @@ pub fn from_solution<'a>(problem: &'a Problem, solution: &Solution) -> ReportInp
             spin_energy: point.spin_energy,
             // Off the pitch axis the two modes are one: only the coupled
             // motion has margins.
-            modes: Mode::ALL
-                .iter()
-                .map(|&mode| point.mode(mode))
-                .filter(|report| !report.eta.value.is_nan())
-                .map(mode_summary)
-                .collect(),
+            modes: if off_pitch(point.coupled.as_ref()) {
+                Vec::new()
+            } else {
+                Mode::ALL
+                    .iter()
+                    .map(|&mode| mode_summary(point.mode(mode)))
+                    .collect()
+            },
             active: point.active.iter().map(|active| active.name()).collect(),
             coupled: point.coupled.as_ref().map(coupled_summary),
         })
@@ -257,11 +264,14 @@ pub fn from_check<'a>(
     report: &CheckReport,
 ) -> ReportInput<'a> {
     let mass = problem.system.mass(wheel);
-    let modes = [&report.lateral, &report.longitudinal]
-        .into_iter()
-        .filter(|report| !report.eta.value.is_nan())
-        .map(mode_summary)
-        .collect();
+    let modes = if off_pitch(report.coupled.as_ref()) {
+        Vec::new()
+    } else {
+        [&report.lateral, &report.longitudinal]
+            .into_iter()
+            .map(mode_summary)
+            .collect()
+    };
     ReportInput {
         problem,
         outcome: Outcome::Check {
