@@ -431,6 +431,29 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
         );
     }
     assert!(!bare.exists());
+    let study = dir.join("study.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "base = {:?}\n[axes]\n\"envelope.drag_to_weight\" = [[0.03, 0.10], [0.05, 0.10]]\n",
+            common::root().join(TILTED)
+        ),
+    )
+    .unwrap();
+    let refused = common::run(&[
+        "study",
+        study.to_str().unwrap(),
+        "--out",
+        bare.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        refused.status.code(),
+        Some(2),
+        "{}",
+        common::stderr(&refused)
+    );
+    assert!(common::stderr(&refused).contains("wheel.axis"));
+    assert!(!bare.exists());
     // Along the pitch axis the requirement cannot be met: exit 1, and the
     // diagnosis speaks of the coupled motion.
     let pitch = pitch_variant(&dir);

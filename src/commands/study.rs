@@ -27,6 +27,11 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
     let invalid = || format!("{} is not a valid study", path.display());
     let study = Study::from_file(&path).with_context(invalid)?;
     study.validate_cases(shard).with_context(invalid)?;
+    // Refused before anything is written; a case whose axis an axis of the
+    // study moves off the pitch axis is refused by the solver instead.
+    if let Some(case) = shard.cases(study.cases.count()).next() {
+        super::pitch_axis_only(&study.problem(case).with_context(invalid)?, "study")?;
+    }
     let dir = out_dir(&args.out, &path);
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let (mut record, done) = Record::open(&dir, &study, shard)?;

@@ -44,6 +44,14 @@ pub enum SolveError {
     /// A setting is out of range.
     #[error(transparent)]
     Settings(#[from] SettingsError),
+    /// A problem with `wheel.axis` off the pitch axis or
+    /// `stability.coupled`, given to a function that sizes pitch-axis
+    /// wheels only; [`solve`] sizes it.
+    #[error(
+        "wheel.axis or stability.coupled: only a full solve sizes a wheel off the pitch axis or \
+         against the coupled motion, not a single weight or the lightest wheel alone"
+    )]
+    PitchAxisOnly,
 }
 
 /// Told how far a solve has got.
@@ -223,6 +231,9 @@ pub fn design_at_weight(
     fraction: f64,
 ) -> Result<Option<FrontPoint>, SolveError> {
     settings.validate()?;
+    if crate::coupled::applies(problem) {
+        return Err(SolveError::PitchAxisOnly);
+    }
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
     Ok(sizing
@@ -237,6 +248,9 @@ pub fn lightest_design(
     settings: &SolveSettings,
 ) -> Result<Result<FrontPoint, Diagnosis>, SolveError> {
     settings.validate()?;
+    if crate::coupled::applies(problem) {
+        return Err(SolveError::PitchAxisOnly);
+    }
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
     Ok(match sizing.lightest(&mut set) {
