@@ -327,7 +327,8 @@ fn positive_real_roots(c: &[f64]) -> Vec<f64> {
                     break;
                 }
                 let next = t - poly.eval(t) / d;
-                if !(next > 0.0) {
+                // A step to zero, below it or to NaN leaves the last root.
+                if next.is_nan() || next <= 0.0 {
                     break;
                 }
                 t = next;

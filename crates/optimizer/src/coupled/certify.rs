@@ -72,6 +72,10 @@ pub(crate) fn along_pitch(axis: &SpinAxis) -> bool {
     axis.unit_vector().map(f64::abs) == [0.0, 1.0, 0.0]
 }
 
+/// Which of the two margins `(decay rate, damping ratio)` a requirement
+/// reads.
+type Pick = fn((f64, f64)) -> f64;
+
 /// The worst decay rate and damping ratio found, and how many points it
 /// took.
 struct Worst {
@@ -214,7 +218,7 @@ impl CoupledSizing<'_> {
         let mut checks = Vec::new();
         for r in &self.requirements {
             let requirement = r.requirement;
-            let (found, pick): (EnvelopePoint, fn((f64, f64)) -> f64) = match requirement.kind {
+            let (found, pick): (EnvelopePoint, Pick) = match requirement.kind {
                 Kind::Damping => (worst.damping, |m| m.1),
                 _ => (worst.decay_rate, |m| m.0),
             };

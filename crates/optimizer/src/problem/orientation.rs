@@ -233,11 +233,11 @@ pub(super) fn read_mode(
     coupled: bool,
 ) -> Result<ModeRequirements, ProblemError> {
     match stability.optional(key) {
-        Some(field) if !axis.is_pitch() => Err(field.error(format!(
+        Some(field) if !axis.is_pitch() => Err(field.error(
             "applies only to a wheel about the pitch axis (wheel.axis = \"pitch\"): off it the \
              lateral and longitudinal motions are coupled; state the requirement in \
-             stability.coupled = {{ decay_rate = …, half_time = …, damping = … }}"
-        ))),
+             stability.coupled = { decay_rate = …, half_time = …, damping = … }",
+        )),
         Some(field) => read_margin(field),
         None if coupled => Ok(ModeRequirements { list: Vec::new() }),
         None if !axis.is_pitch() => Err(field_error(
