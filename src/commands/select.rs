@@ -15,6 +15,7 @@ use crate::cli::SelectArgs;
 
 pub fn run(args: SelectArgs) -> Result<Outcome> {
     let problem = load(&args.problem)?;
+    super::pitch_axis_only(&problem, "select")?;
     let source = args
         .from
         .clone()
@@ -209,6 +210,7 @@ mod tests {
                 },
                 wheel_weight,
                 spin_energy,
+                axis: None,
                 active: Vec::new(),
             })
             .collect()

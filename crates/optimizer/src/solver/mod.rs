@@ -33,8 +33,9 @@ use crate::problem::Problem;
 pub use settings::{SettingsError, SolveSettings};
 use sizing::Sizing;
 pub use solution::{
-    Active, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Proof,
-    RequirementCheck, Solution, Status, Verdict,
+    Active, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info, ModeReport,
+    Optimality, PROOF_METHOD, Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Solution, Status,
+    Verdict,
 };
 
 /// The solver could not start.
@@ -43,6 +44,14 @@ pub enum SolveError {
     /// A setting is out of range.
     #[error(transparent)]
     Settings(#[from] SettingsError),
+    /// A problem with `wheel.axis` off the pitch axis or
+    /// `stability.coupled`, given to a function that sizes pitch-axis
+    /// wheels only; [`solve`] sizes it.
+    #[error(
+        "wheel.axis or stability.coupled: only a full solve sizes a wheel off the pitch axis or \
+         against the coupled motion, not a single weight or the lightest wheel alone"
+    )]
+    PitchAxisOnly,
 }
 
 /// Told how far a solve has got.
@@ -59,7 +68,7 @@ impl<F: Fn(usize, usize) + Sync> Progress for F {
 }
 
 /// Fractions from `lightest` to `hi`, `n` of them, both ends included.
-fn sweep(lightest: f64, hi: f64, n: usize) -> Vec<f64> {
+pub(crate) fn sweep(lightest: f64, hi: f64, n: usize) -> Vec<f64> {
     if n == 1 || lightest >= hi {
         return vec![lightest];
     }
@@ -91,6 +100,11 @@ pub fn solve(
     progress: &dyn Progress,
 ) -> Result<Solution, SolveError> {
     settings.validate()?;
+    // A spin axis to choose, or requirements on the coupled motion: the
+    // degree-8 sizing of `crate::coupled`.
+    if crate::coupled::applies(problem) {
+        return Ok(crate::coupled::solve(problem, settings, progress));
+    }
     let started = Instant::now();
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
@@ -217,6 +231,9 @@ pub fn design_at_weight(
     fraction: f64,
 ) -> Result<Option<FrontPoint>, SolveError> {
     settings.validate()?;
+    if crate::coupled::applies(problem) {
+        return Err(SolveError::PitchAxisOnly);
+    }
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
     Ok(sizing
@@ -231,6 +248,9 @@ pub fn lightest_design(
     settings: &SolveSettings,
 ) -> Result<Result<FrontPoint, Diagnosis>, SolveError> {
     settings.validate()?;
+    if crate::coupled::applies(problem) {
+        return Err(SolveError::PitchAxisOnly);
+    }
     let sizing = Sizing::new(problem, settings);
     let mut set = sizing.corners();
     Ok(match sizing.lightest(&mut set) {

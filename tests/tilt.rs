@@ -1,0 +1,522 @@
+//! A wheel whose spin axis the solver tilts (`wheel.axis` with tilt
+//! ranges) against a requirement on the coupled motion
+//! (`stability.coupled`), checked with code that shares nothing with the
+//! solver's sizing:
+//!
+//! * the shipped tilted example asks a decay rate no pitch-axis wheel
+//!   reaches: along the pitch axis the longitudinal quartic, Eq. (3), does
+//!   not contain the spin, and its roots (found here as eigenvalues of its
+//!   companion matrix) miss the requirement for every allowed weight; the
+//!   solver calls that problem infeasible, and feasible with tilts;
+//! * every point of the tilted front, rebuilt from front.json's numbers
+//!   alone (wheel, axis vector), meets the requirement at every point of a
+//!   dense grid of the envelope, its roots again companion eigenvalues of
+//!   the degree-8 polynomial, and its reported worst case is the value at
+//!   the reported place;
+//! * the reported axis is `(sin b, cos a cos b, sin a cos b)` of the
+//!   reported angles, which lie in their ranges;
+//! * the motion is the same for `±a` and `±b`, which the search uses to
+//!   fold each angle onto its magnitude.
+
+mod common;
+
+use model::coupled::{CoupledMass, SpinAxis, coupled_characteristic};
+use model::quartic::{lateral_quartic, longitudinal_quartic};
+use model::{Wheel, WheelShape};
+use nalgebra::{Complex, DMatrix};
+use optimizer::problem::{AxisBounds, Problem};
+use optimizer::{SolveSettings, Status, solve};
+
+const TILTED: &str = "problems/container-tilted.toml";
+
+fn tilted() -> Problem {
+    Problem::from_file(&common::root().join(TILTED)).unwrap()
+}
+
+/// Roots of `c[0] λⁿ + … + c[n]` (leading zeros dropped) as the
+/// eigenvalues of its companion matrix, in `μ = λ/s` with `s` the
+/// geometric mean of the roots' magnitudes (a balanced companion): the
+/// decay rate `−max Re λ`, the least damping ratio `−Re λ/|λ|`, and how
+/// far the rightmost root moves when each coefficient moves by `ε` of
+/// itself, `ε Σ|c_k||λ|^(n−k) / |p′(λ)|`, the first-order bound on what
+/// rounding of the coefficients does to it.
+fn roots_summary(coeffs: &[f64]) -> (f64, f64, f64) {
+    let c: Vec<f64> = coeffs.iter().copied().skip_while(|&x| x == 0.0).collect();
+    let n = c.len() - 1;
+    let s = (c[n] / c[0]).abs().powf(1.0 / n as f64);
+    let mut companion = DMatrix::<f64>::zeros(n, n);
+    for k in 0..n {
+        companion[(0, k)] = -c[k + 1] / (c[0] * s.powi(k as i32 + 1));
+        if k + 1 < n {
+            companion[(k + 1, k)] = 1.0;
+        }
+    }
+    let roots: Vec<Complex<f64>> = companion
+        .complex_eigenvalues()
+        .iter()
+        .map(|mu| mu * s)
+        .collect();
+    let rightmost = roots
+        .iter()
+        .copied()
+        .fold(Complex::new(f64::NEG_INFINITY, 0.0), |a, r| {
+            if r.re > a.re { r } else { a }
+        });
+    let damping = roots
+        .iter()
+        .map(|r| -r.re / r.norm())
+        .fold(f64::INFINITY, f64::min);
+    let (mut size, mut slope) = (0.0, Complex::new(0.0, 0.0));
+    for (k, &ck) in c.iter().enumerate() {
+        let power = (n - k) as i32;
+        size += ck.abs() * rightmost.norm().powi(power);
+        if power > 0 {
+            slope += rightmost.powi(power - 1) * (ck * f64::from(power));
+        }
+    }
+    (-rightmost.re, damping, f64::EPSILON * size / slope.norm())
+}
+
+/// `n` points from `lo` to `hi`, both included.
+fn along(lo: f64, hi: f64, n: usize, i: usize) -> f64 {
+    lo + (hi - lo) * i as f64 / (n - 1) as f64
+}
+
+/// The required coupled decay rate of the shipped tilted example.
+fn required_decay_rate(problem: &Problem) -> f64 {
+    let coupled = problem.stability.coupled.as_ref().unwrap();
+    assert_eq!(coupled.list.len(), 1);
+    assert_eq!(coupled.list[0].kind.name(), "decay_rate");
+    coupled.list[0].value
+}
+
+#[test]
+fn the_example_is_infeasible_along_the_pitch_axis_and_feasible_tilted() {
+    let problem = tilted();
+    let required = required_decay_rate(&problem);
+    let env = problem.envelope;
+    // Along the pitch axis the coupled roots include Eq. (3)'s, which do
+    // not depend on the spin: at every allowed weight and radius some
+    // flight condition keeps one of them slower than required.
+    let (n, m) = (5, 5);
+    for i in 0..n {
+        let fraction = along(
+            problem.wheel.weight_fraction.lo,
+            problem.wheel.weight_fraction.hi,
+            n,
+            i,
+        );
+        for j in 0..m {
+            let radius = along(problem.wheel.radius.lo, problem.wheel.radius.hi, m, j);
+            let wheel = Wheel {
+                shape: WheelShape::Disk,
+                fraction,
+                radius,
+                spin: 0.0,
+            };
+            let mass = problem.system.mass(&wheel);
+            let mut worst = f64::INFINITY;
+            for d in 0..9 {
+                let flight = problem.system.flight(along(
+                    env.drag_to_weight.lo,
+                    env.drag_to_weight.hi,
+                    9,
+                    d,
+                ));
+                for l in 0..9 {
+                    let cable = along(env.cable_length.lo, env.cable_length.hi, 9, l);
+                    let quartic = longitudinal_quartic(&mass, &flight, cable);
+                    worst = worst.min(roots_summary(&quartic).0);
+                }
+            }
+            assert!(
+                worst < required,
+                "w {fraction}, r {radius}: the longitudinal decay rate {worst} meets {required}"
+            );
+        }
+    }
+    let mut pitch = problem.clone();
+    pitch.wheel.axis = AxisBounds::Pitch;
+    let settings = SolveSettings::for_problem(&pitch);
+    let along_pitch = solve(&pitch, &settings, &|_, _| {}).unwrap();
+    assert!(
+        matches!(along_pitch.status, Status::Infeasible(_)),
+        "the pitch axis was called feasible"
+    );
+    let settings = SolveSettings::for_problem(&problem);
+    let tilted = solve(&problem, &settings, &|_, _| {}).unwrap();
+    assert!(matches!(tilted.status, Status::Optimal));
+    assert_eq!(tilted.points.len(), problem.front.points);
+}
+
+/// The least decay rate each coupled requirement of `problem` allows, and
+/// the least damping ratio: `(σ, ζ)`, a half time `t½` asking for
+/// `σ = ln 2/t½`.
+fn required_floors(problem: &Problem) -> (f64, f64) {
+    let mut floors = (0.0f64, 0.0f64);
+    for r in &problem.stability.coupled.as_ref().unwrap().list {
+        match r.kind.name() {
+            "decay_rate" => floors.0 = floors.0.max(r.value),
+            "half_time" => floors.0 = floors.0.max(std::f64::consts::LN_2 / r.value),
+            "damping" => floors.1 = floors.1.max(r.value),
+            other => panic!("{other} is not a coupled requirement"),
+        }
+    }
+    floors
+}
+
+#[test]
+fn every_tilted_front_point_meets_its_requirement_on_a_dense_grid() {
+    let problem = tilted();
+    assert!(required_decay_rate(&problem) > 0.0);
+    verify_front(&problem);
+}
+
+#[test]
+fn a_tilted_front_under_damping_and_half_time_meets_both_on_a_dense_grid() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let line = text
+        .lines()
+        .find(|line| line.starts_with("coupled = "))
+        .unwrap();
+    let edited = text.replace(line, "coupled = { half_time = 4000.0, damping = 0.0001 }");
+    let mut problem = Problem::from_toml_str(&edited).unwrap();
+    assert_eq!(problem.stability.coupled.as_ref().unwrap().list.len(), 2);
+    problem.front.points = 6;
+    verify_front(&problem);
+}
+
+/// Solves `problem` and checks every point of its front.json against
+/// companion-matrix roots on a 61 × 61 grid: each coupled requirement met,
+/// the reported worst decay rate the value at its reported place, the
+/// axis that of the reported angles, the front non-dominated.
+fn verify_front(problem: &Problem) {
+    let (floor_decay, floor_damping) = required_floors(problem);
+    let settings = SolveSettings::for_problem(problem);
+    let solution = solve(problem, &settings, &|_, _| {}).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_slice(&report::front_json(problem, &solution)).unwrap();
+    let points = json["points"].as_array().unwrap();
+    assert!(points.len() >= 2);
+    let AxisBounds::Tilt {
+        tilt_to_yaw,
+        tilt_to_roll,
+    } = problem.wheel.axis
+    else {
+        panic!("the example's axis is tilted");
+    };
+    let env = problem.envelope;
+    let number = |v: &serde_json::Value| v.as_f64().unwrap();
+    let mut last: Option<(f64, f64)> = None;
+    for (k, p) in points.iter().enumerate() {
+        let (a, b) = (number(&p["tilt_to_yaw"]), number(&p["tilt_to_roll"]));
+        assert!(
+            tilt_to_yaw.lo <= a && a <= tilt_to_yaw.hi,
+            "point {k}: a = {a}"
+        );
+        assert!(
+            tilt_to_roll.lo <= b && b <= tilt_to_roll.hi,
+            "point {k}: b = {b}"
+        );
+        let e: Vec<f64> = p["axis"].as_array().unwrap().iter().map(number).collect();
+        let (ar, br) = (a.to_radians(), b.to_radians());
+        let expected = [br.sin(), ar.cos() * br.cos(), ar.sin() * br.cos()];
+        for (got, want) in e.iter().zip(expected) {
+            assert!(
+                (got - want).abs() <= 1e-12,
+                "point {k}: axis {e:?}, angles {a}, {b}"
+            );
+        }
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: number(&p["wheel_fraction"]),
+            radius: number(&p["radius"]),
+            spin: number(&p["spin_rate"]),
+        };
+        assert!(wheel.tip_speed() <= problem.wheel.max_tip_speed * (1.0 + 1e-12));
+        let axis = SpinAxis::vector([e[0], e[1], e[2]]).unwrap();
+        let mass = CoupledMass::new(&problem.system, &wheel, &axis);
+        let at = |delta: f64, l: f64| {
+            let flight = problem.system.flight(delta);
+            roots_summary(&coupled_characteristic(&mass, &flight, l))
+        };
+        // The dense grid: 61 × 61, against the solver's own 3 × denser
+        // than its sizing grid, refined near its worst cells.
+        let n = 61;
+        let (mut worst, mut least_damping) = (f64::INFINITY, f64::INFINITY);
+        for i in 0..n {
+            let delta = along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i);
+            for j in 0..n {
+                let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
+                let (decay, damping, _) = at(delta, l);
+                worst = worst.min(decay);
+                least_damping = least_damping.min(damping);
+            }
+        }
+        assert!(
+            worst >= floor_decay,
+            "point {k}: decay rate {worst} on the dense grid, required {floor_decay}"
+        );
+        assert!(
+            least_damping >= floor_damping,
+            "point {k}: damping {least_damping} on the dense grid, required {floor_damping}"
+        );
+        let required = p["coupled"]["required"].as_object().unwrap();
+        assert_eq!(
+            required.len(),
+            problem.stability.coupled.as_ref().unwrap().list.len()
+        );
+        for kind in required.keys() {
+            assert_eq!(
+                p["coupled"][kind]["method"], "sampled",
+                "point {k}: {kind} off the pitch axis"
+            );
+        }
+        let reported = &p["coupled"]["decay_rate"];
+        let (value, delta, l) = (
+            number(&reported["value"]),
+            number(&reported["drag_to_weight"]),
+            number(&reported["cable_length"]),
+        );
+        // The solver works in the load's own units: its coefficients are
+        // these to a few ε, and each root finder adds a few ε of backward
+        // error, so the two rightmost roots agree to some 10 times the
+        // first-order bound of an ε perturbation.
+        let (there, _, sensitivity) = at(delta, l);
+        assert!(
+            (value - there).abs() <= 10.0 * sensitivity,
+            "point {k}: reported {value} at ({delta}, {l}), the roots there give {there} \
+             (an ε of every coefficient moves it by {sensitivity:e})"
+        );
+        let (weight, energy) = (number(&p["wheel_weight"]), number(&p["spin_energy"]));
+        if let Some((lighter, more)) = last {
+            assert!(weight > lighter && energy < more, "point {k} is dominated");
+        }
+        last = Some((weight, energy));
+    }
+}
+
+#[test]
+fn the_coupled_polynomial_is_the_same_for_either_sign_of_each_tilt() {
+    let problem = tilted();
+    let wheel = Wheel {
+        shape: WheelShape::Disk,
+        fraction: 0.05,
+        radius: 3.0,
+        spin: 40.0,
+    };
+    for (a, b) in [(12.0, 0.0), (0.0, 25.0), (17.0, -33.0), (-8.0, 41.0)] {
+        let p = |a: f64, b: f64| {
+            let mass = CoupledMass::new(&problem.system, &wheel, &SpinAxis::tilt(a, b).unwrap());
+            coupled_characteristic(&mass, &problem.system.flight(0.07), 90.0)
+        };
+        let base = p(a, b);
+        let scale = base.iter().fold(0.0f64, |s, c| s.max(c.abs()));
+        for (sa, sb) in [(-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+            let other = p(sa * a, sb * b);
+            for (x, y) in base.iter().zip(other) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * scale,
+                    "a {a}, b {b} against signs {sa}, {sb}: {base:?} vs {other:?}"
+                );
+            }
+        }
+    }
+}
+
+/// The tilted example with its axis fixed along the pitch axis, as a file.
+fn pitch_variant(dir: &std::path::Path) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let axis_line = text
+        .lines()
+        .find(|line| line.starts_with("axis = "))
+        .unwrap();
+    let path = dir.join("pitch.toml");
+    std::fs::write(&path, text.replace(axis_line, "axis = \"pitch\"")).unwrap();
+    path
+}
+
+#[test]
+fn the_command_line_solves_checks_and_refuses_tilted_problems() {
+    let dir = common::scratch("tilt-cli");
+    let out = dir.join("front");
+    let solved = common::run(&[
+        "solve",
+        TILTED,
+        "--quiet",
+        "--points",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(solved.status.code(), Some(0), "{}", common::stderr(&solved));
+    let front = out.join("front.json");
+    let front_arg = front.to_str().unwrap();
+    // A point of the front, checked about its own axis: met, and said to
+    // be sampled, not proven.
+    let checked = common::run(&[
+        "check",
+        TILTED,
+        "--from",
+        front_arg,
+        "--point",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        checked.status.code(),
+        Some(0),
+        "{}",
+        common::stderr(&checked)
+    );
+    let text = common::stdout(&checked);
+    assert!(text.contains("sampled (not proven)"), "{text}");
+    assert!(
+        !text.contains("proven over the continuous envelope"),
+        "{text}"
+    );
+    // The same wheel tilted beyond the file's range breaks a limit.
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&front).unwrap()).unwrap();
+    let p = &json["points"][1];
+    let number = |key: &str| p[key].as_f64().unwrap().to_string();
+    let (w, r, s) = (
+        number("wheel_fraction"),
+        number("radius"),
+        number("spin_rate"),
+    );
+    let beyond = common::run(&[
+        "check",
+        TILTED,
+        "--wheel-fraction",
+        &w,
+        "--radius",
+        &r,
+        "--spin",
+        &s,
+        "--tilt-to-roll",
+        "45",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(beyond.status.code(), Some(1));
+    assert!(common::stdout(&beyond).contains("limit wheel.axis.tilt_to_roll"));
+    // Tilt ranges do not say which axis to check; nothing is written.
+    let bare = dir.join("bare");
+    let unsaid = common::run(&[
+        "check",
+        TILTED,
+        "--wheel-fraction",
+        &w,
+        "--radius",
+        &r,
+        "--spin",
+        &s,
+        "--out",
+        bare.to_str().unwrap(),
+    ]);
+    assert_eq!(unsaid.status.code(), Some(2));
+    assert!(common::stderr(&unsaid).contains("--tilt-to-yaw"));
+    assert!(!bare.exists());
+    // Commands that know only the pitch-axis model refuse the problem.
+    for command in [
+        vec!["select", TILTED, "--lightest", "--from", front_arg],
+        vec!["curves", TILTED, "--out", bare.to_str().unwrap()],
+    ] {
+        let refused = common::run(&command);
+        assert_eq!(refused.status.code(), Some(2), "{command:?}");
+        assert!(
+            common::stderr(&refused).contains("wheel.axis"),
+            "{command:?}"
+        );
+    }
+    assert!(!bare.exists());
+    let study = dir.join("study.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "base = {:?}\n[axes]\n\"envelope.drag_to_weight\" = [[0.03, 0.10], [0.05, 0.10]]\n",
+            common::root().join(TILTED)
+        ),
+    )
+    .unwrap();
+    let refused = common::run(&[
+        "study",
+        study.to_str().unwrap(),
+        "--out",
+        bare.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        refused.status.code(),
+        Some(2),
+        "{}",
+        common::stderr(&refused)
+    );
+    assert!(common::stderr(&refused).contains("wheel.axis"));
+    assert!(!bare.exists());
+    // Along the pitch axis the requirement cannot be met: exit 1, and the
+    // diagnosis speaks of the coupled motion.
+    let pitch = pitch_variant(&dir);
+    let infeasible = common::run(&[
+        "solve",
+        pitch.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        dir.join("pitch").to_str().unwrap(),
+    ]);
+    assert_eq!(infeasible.status.code(), Some(1));
+    let said = common::stderr(&infeasible) + &common::stdout(&infeasible);
+    assert!(said.contains("coupled motion"), "{said}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn along_the_pitch_axis_a_coupled_requirement_is_proven() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let axis = text.lines().find(|l| l.starts_with("axis = ")).unwrap();
+    let coupled = text.lines().find(|l| l.starts_with("coupled = ")).unwrap();
+    let edited = text
+        .replace(axis, "axis = \"pitch\"")
+        .replace(coupled, "coupled = { decay_rate = 0.000001 }");
+    let mut problem = Problem::from_toml_str(&edited).unwrap();
+    problem.front.points = 5;
+    let settings = SolveSettings::for_problem(&problem);
+    let solution = solve(&problem, &settings, &|_, _| {}).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_slice(&report::front_json(&problem, &solution)).unwrap();
+    let points = json["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    let env = problem.envelope;
+    for (k, p) in points.iter().enumerate() {
+        assert_eq!(p["axis"], serde_json::json!([0.0, 1.0, 0.0]));
+        let decay = &p["coupled"]["decay_rate"];
+        assert_eq!(decay["method"], "proven", "point {k}");
+        let bound = decay["proof"]["lower_bound"].as_f64().unwrap();
+        assert!(bound >= 1e-6, "point {k}: proven bound {bound}");
+        // Both quartics' roots on a dense grid stay above the proven bound.
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: p["wheel_fraction"].as_f64().unwrap(),
+            radius: p["radius"].as_f64().unwrap(),
+            spin: p["spin_rate"].as_f64().unwrap(),
+        };
+        let mass = problem.system.mass(&wheel);
+        let n = 41;
+        for i in 0..n {
+            let flight =
+                problem
+                    .system
+                    .flight(along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i));
+            for j in 0..n {
+                let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
+                let longitudinal = roots_summary(&longitudinal_quartic(&mass, &flight, l)).0;
+                let lateral = roots_summary(&lateral_quartic(&mass, &flight, l)).0;
+                assert!(
+                    longitudinal.min(lateral) >= bound,
+                    "point {k}: decay rate {} below the proven {bound}",
+                    longitudinal.min(lateral)
+                );
+            }
+        }
+    }
+}
