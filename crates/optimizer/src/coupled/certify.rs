@@ -295,7 +295,10 @@ impl CoupledSizing<'_> {
             })
         };
         let of = |checks: &[RequirementCheck]| checks.iter().map(|c| c.requirement).collect();
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(b.abs()).max(1e-300);
+        // At a limit to within the gap pitch-axis designs are optimal to, as
+        // there (`solver::certify`).
+        let tolerance = self.settings.optimality_gap.max(1e-8);
+        let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300);
         let mut active = Vec::new();
         let coupled_requirements = coupled.checks.iter().map(|c| c.requirement).collect();
         if binding(coupled_requirements, &|kind| {

@@ -227,7 +227,11 @@ impl Sizing<'_> {
         }
         let mass = self.problem.system.mass(&wheel);
         let bounds = &self.problem.wheel;
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(b.abs()).max(1e-300);
+        // A limit is active when the design is at it to within the gap the
+        // design is optimal to: the lightest wheel polished to that gap can
+        // stop 1e-7 short of the tip-speed limit that decides it.
+        let tolerance = self.settings.optimality_gap.max(1e-8);
+        let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300);
         let mut active = Vec::new();
         if c.s_min > 0.0 {
             active.push(Active::LateralMargin);
