@@ -16,7 +16,10 @@
 //! * the reported axis is `(sin b, cos a cos b, sin a cos b)` of the
 //!   reported angles, which lie in their ranges;
 //! * the motion is the same for `±a` and `±b`, which the search uses to
-//!   fold each angle onto its magnitude.
+//!   fold each angle onto its magnitude;
+//! * report.html draws, for each detailed design, its coupled decay rate
+//!   against each free tilt angle, and the value it marks at the design's
+//!   own angle is front.json's worst case, and the roots' at its place.
 
 mod common;
 
@@ -519,4 +522,87 @@ fn along_the_pitch_axis_a_coupled_requirement_is_proven() {
             }
         }
     }
+}
+
+/// The value of `attribute` in the first tag of `text` that has one.
+fn attribute<'a>(text: &'a str, attribute: &str) -> &'a str {
+    let key = format!("{attribute}=\"");
+    let at = text.find(&key).unwrap_or_else(|| panic!("no {attribute}")) + key.len();
+    &text[at..at + text[at..].find('"').unwrap()]
+}
+
+#[test]
+fn the_report_plots_each_design_against_its_free_tilts_through_its_worst_case() {
+    let problem = tilted();
+    let settings = SolveSettings::for_problem(&problem);
+    let solution = solve(&problem, &settings, &|_, _| {}).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_slice(&report::front_json(&problem, &solution)).unwrap();
+    let page =
+        report::html::report_html(&report::html::from_solution(&problem, &solution)).unwrap();
+    let points = json["points"].as_array().unwrap();
+    let number = |v: &serde_json::Value| v.as_f64().unwrap();
+    // Both angles are free in the example, and only a decay rate is
+    // required: two panels per detailed design.
+    assert_eq!(
+        page.matches("<svg class=\"tilt\"").count(),
+        2 * report::html::DETAILED_DESIGNS
+    );
+    let mut checked = 0;
+    for (k, p) in points.iter().enumerate() {
+        let start = format!("data-design=\"{}\"", k + 1);
+        let section = &page[page.find(&start).unwrap()..];
+        let section = &section[..section.find("</section>").unwrap()];
+        let panels: Vec<&str> = section.split("<svg class=\"tilt\"").skip(1).collect();
+        if panels.is_empty() {
+            continue;
+        }
+        checked += 1;
+        let e: Vec<f64> = p["axis"].as_array().unwrap().iter().map(number).collect();
+        let wheel = Wheel {
+            shape: WheelShape::Disk,
+            fraction: number(&p["wheel_fraction"]),
+            radius: number(&p["radius"]),
+            spin: number(&p["spin_rate"]),
+        };
+        let reported = &p["coupled"]["decay_rate"];
+        let (value, delta, l) = (
+            number(&reported["value"]),
+            number(&reported["drag_to_weight"]),
+            number(&reported["cable_length"]),
+        );
+        let mass = CoupledMass::new(
+            &problem.system,
+            &wheel,
+            &SpinAxis::vector([e[0], e[1], e[2]]).unwrap(),
+        );
+        let (there, _, sensitivity) = roots_summary(&coupled_characteristic(
+            &mass,
+            &problem.system.flight(delta),
+            l,
+        ));
+        assert_eq!(panels.len(), 2, "design {}", k + 1);
+        let mut tilts = Vec::new();
+        for panel in panels {
+            assert_eq!(attribute(panel, "data-margin"), "decay_rate");
+            let tilt = attribute(panel, "data-tilt");
+            tilts.push(tilt.to_owned());
+            let angle: f64 = attribute(panel, "data-angle").parse().unwrap();
+            assert_eq!(angle, number(&p[tilt]), "design {}, {tilt}", k + 1);
+            let plotted: f64 = attribute(panel, "data-value").parse().unwrap();
+            for (what, expected) in [("front.json", value), ("the roots", there)] {
+                assert!(
+                    (plotted - expected).abs() <= 10.0 * sensitivity,
+                    "design {}, {tilt}: plotted {plotted}, {what} {expected} \
+                     (an ε of every coefficient moves it by {sensitivity:e})",
+                    k + 1
+                );
+            }
+            let curve = attribute(panel, "points");
+            assert_eq!(curve.split_whitespace().count(), report::html::TILT_SAMPLES);
+            assert_eq!(panel.matches("<line class=\"required\"").count(), 1);
+        }
+        assert_eq!(tilts, ["tilt_to_yaw", "tilt_to_roll"]);
+    }
+    assert_eq!(checked, report::html::DETAILED_DESIGNS);
 }

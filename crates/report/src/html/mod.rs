@@ -7,7 +7,11 @@
 //! design each required margin as a heat map over D/W × cable length with
 //! the worst point marked, the roots of both quartics against spin at the
 //! worst flight condition, and the response to a side gust with and
-//! without the wheel ([`crate::simulate`]). An infeasible problem shows
+//! without the wheel ([`crate::simulate`]). A design whose wheel may tilt
+//! (a problem with `wheel.axis` or `stability.coupled`) also shows its
+//! coupled margins against each tilt angle at their worst flight
+//! conditions ([`tilt`]); off the pitch axis those are its only figures,
+//! the two modes being one. An infeasible problem shows
 //! its diagnosis and the shortest stable cable against D/W instead.
 //!
 //! Every front point is an SVG element with `data-point="N"`, N counted
@@ -22,11 +26,12 @@
 //! evenly along the front are drawn (the others show their numbers and
 //! point to those), each heat map on [`HEAT_MAP_GRID`] cells and each
 //! root locus at [`LOCUS_SPINS`] spins, each gust response in
-//! [`RESPONSE_STEPS`] steps.
+//! [`RESPONSE_STEPS`] steps, each tilt sweep at [`TILT_SAMPLES`] angles.
 
 mod figures;
 mod page;
 mod svg;
+mod tilt;
 
 use model::{Mode, Wheel};
 use optimizer::check::CheckReport;
@@ -37,6 +42,7 @@ use optimizer::{ModeReport, Solution, Status};
 
 pub use figures::{DETAILED_DESIGNS, HEAT_MAP_GRID, LOCUS_SPINS, RESPONSE_STEPS};
 pub use page::report_html;
+pub use tilt::{FIXED_SWEEP, TILT_SAMPLES};
 
 use crate::diagnosis::diagnosis_message;
 

@@ -9,6 +9,7 @@ use model::Mode;
 
 use super::figures::{self, detailed};
 use super::svg::escape;
+use super::tilt;
 use super::{CoupledSummary, Design, ModeSummary, Outcome, ReportInput, Requirement};
 use crate::ReportError;
 use crate::text::{prose, significant, wheel_geometry};
@@ -26,7 +27,7 @@ svg .title{font-size:13px;font-weight:600}svg .note{fill:#444;font-size:11px}\
 .point.shown{fill:#ff7f0e;r:9px}.worst{fill:none;stroke:#fff;stroke-width:2}.worst-halo{fill:none;stroke:#000;stroke-width:4.5}\
 figure{margin:0}figcaption{max-width:460px}\
 .unstable{fill:#d62728;fill-opacity:.07}.axis0{stroke:#888;stroke-dasharray:4 3}\
-.design-root{fill:none;stroke:#ff7f0e;stroke-width:2.5}\
+.design-root{fill:none;stroke:#ff7f0e;stroke-width:2.5}.required{stroke:#d62728;stroke-width:1.5;stroke-dasharray:6 4}\
 polyline.wheel{fill:none;stroke:#1f77b4;stroke-width:1.5}polyline.bare{fill:none;stroke:#d62728;stroke-width:1.2;stroke-dasharray:5 3}\
 span.wheel{color:#1f77b4}span.bare{color:#d62728}.figures{display:flex;flex-wrap:wrap;gap:8px}\
 ";
@@ -75,8 +76,7 @@ pub fn report_html(input: &ReportInput) -> Result<String, ReportError> {
                 let numbers: Vec<String> = chosen.iter().map(|i| (i + 1).to_string()).collect();
                 let _ = write!(
                     html,
-                    "<p class=\"note\">Ringed points ({}) have their heat maps, root loci and \
-                     gust responses drawn below; the others show their numbers \
+                    "<p class=\"note\">Ringed points ({}) have their figures drawn below; the others show their numbers \
                      (<code>slungwheel check</code> with a design's fraction, radius and spin \
                      writes a report with its figures).</p>",
                     numbers.join(", ")
@@ -414,16 +414,17 @@ fn design_panel(
         };
         let _ = write!(out, "<p>Active constraints: {}</p>", escape(&active));
     }
-    if let Some(coupled) = design
+    let off_pitch = design
         .coupled
         .as_ref()
-        .filter(|c| c.axis != [0.0, 1.0, 0.0])
-    {
+        .filter(|c| c.axis != [0.0, 1.0, 0.0]);
+    if let Some(coupled) = off_pitch {
         let [ex, ey, ez] = coupled.axis;
         let _ = write!(
             out,
             "<p>Spin axis e = ({}, {}, {}): tilted {}° toward yaw and {}° toward roll. \
-             The figures below are drawn for pitch-axis wheels only.</p>",
+             Off the pitch axis the lateral and longitudinal motions are one: the figures \
+             are of the coupled motion.</p>",
             significant(ex, 4),
             significant(ey, 4),
             significant(ez, 4),
@@ -446,6 +447,18 @@ fn design_panel(
              velocity U0·tan 1° and yaw rate 1°/s. The roll angle, which nothing restores, \
              settles at an offset.</p>{}",
             figures::response(problem, design)
+        );
+    }
+    if let Some(coupled) = design.coupled.as_ref().filter(|_| with_figures) {
+        let _ = write!(
+            out,
+            "<h3>Coupled roots against tilt angle</h3><p class=\"note\">The decay rate \
+             (and damping ratio, when required) of all eight roots of the coupled \
+             polynomial, each at the flight condition where the design's is worst, against \
+             each tilt angle the problem file leaves free, over its range (both angles over \
+             ±{}° when none is free).</p><div class=\"figures\">{}</div>",
+            significant(super::FIXED_SWEEP, 3),
+            tilt::tilt_figures(problem, design, coupled)
         );
     }
     out.push_str("</section>");
