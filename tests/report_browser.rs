@@ -95,8 +95,13 @@ fn open(page: &Path, work: &Path, flags: &[String]) -> Printed {
 /// `solve` on the shipped example into a fresh folder; returns the folder
 /// and the number of front points in its front.json.
 fn solved(name: &str) -> (PathBuf, usize) {
+    solved_from(EXAMPLE, name)
+}
+
+/// `solve` on `problem` into a fresh folder, as [`solved`].
+fn solved_from(problem: &str, name: &str) -> (PathBuf, usize) {
     let dir = scratch(name);
-    let out = run(&["solve", EXAMPLE, "--out", dir.to_str().unwrap(), "--quiet"]);
+    let out = run(&["solve", problem, "--out", dir.to_str().unwrap(), "--quiet"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let front: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("front.json")).unwrap()).unwrap();
@@ -200,6 +205,29 @@ fn the_report_renders_with_every_front_point_and_no_script_error() {
         "{not_white} of {} pixels drawn",
         rgb.len()
     );
+}
+
+#[test]
+fn the_tilted_report_renders_its_figures_against_tilt_angle() {
+    let (dir, points) = solved_from("problems/container-tilted.toml", "tilted");
+    let page = dir.join("report.html");
+    let (dom, console) = dom_and_console(&page, &dir);
+    assert!(console.is_empty(), "console output: {console:?}");
+    assert_eq!(root_attribute(&dom, "data-error"), None);
+    assert_eq!(root_attribute(&dom, "data-ready"), Some(points.to_string()));
+    // The browser parsed each panel as SVG, curve and ring inside it: the
+    // lightest, middle and heaviest designs, each against both angles.
+    let panels: Vec<&str> = dom.split("<svg class=\"tilt\"").skip(1).collect();
+    assert_eq!(panels.len(), 6);
+    for panel in panels {
+        let panel = &panel[..panel.find("</svg>").unwrap()];
+        assert!(
+            panel.contains("<polyline class=\"line\" points=\""),
+            "{panel}"
+        );
+        assert!(panel.contains("<circle class=\"design-root\""), "{panel}");
+        assert!(panel.contains("<line class=\"required\""), "{panel}");
+    }
 }
 
 /// Every URL the network stack was asked for, from a net log.
