@@ -132,8 +132,8 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
         " Each lateral requirement can be met alone, but not all of them together."
     } else {
         " That wheel meets it where it was sampled, but no design could be proven to meet it \
-         over the whole envelope: its spin window is narrower than the slack designs are \
-         placed with, or its margin is within rounding of the requirement."
+         over the whole envelope: its spin window is too narrow for a design placed in \
+         it to be proven, or its margin is within rounding of the requirement."
     };
     // When the best wheel reaches this requirement where it was sampled,
     // what fails is meeting it with the others, or proving it.
