@@ -22,7 +22,7 @@ mod common;
 
 use std::f64::consts::LN_2;
 
-use model::{FlightCondition, MassProperties, Mode, Wheel};
+use model::{FlightCondition, MassProperties, Mode, Wheel, WheelShape};
 use nalgebra::{Complex, Matrix4};
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
@@ -1546,6 +1546,45 @@ fn a_nearly_neutral_pitch_mode_does_not_hide_a_proven_design() {
             "{label}: the front starts at W1/W {} above the proven {fraction}",
             solution.points[0].wheel.fraction
         );
+        assert_meets_everywhere(&case, &solution.points, &label);
+    }
+}
+
+/// A damping ratio of 0 is plain stability. Sized as a damping ratio of
+/// 1e-9 it left sector tests no proof could resolve, and the front kept 3
+/// of 30 points, starting 64 % heavier than a design `check` proves.
+/// Every kind with a bound of 0 must give the front of plain stability.
+#[test]
+fn a_damping_ratio_of_zero_gives_the_whole_front_of_plain_stability() {
+    let edits = vec![
+        ("weight", "5000.0".to_owned()),
+        ("cable_length", "[50.0, 150.0]".to_owned()),
+    ];
+    let proven = Wheel {
+        shape: WheelShape::Disk,
+        fraction: 0.03194538182090036,
+        radius: 1.6000000004004504,
+        spin: 353.9834559595915,
+    };
+    let plain = Case::new(&[("hurwitz", 0.0)], LONGITUDINAL, &edits).solved();
+    assert_eq!(plain.status, Status::Optimal);
+    for kind in ["damping", "decay_rate"] {
+        let case = Case::new(&[(kind, 0.0)], LONGITUDINAL, &edits);
+        let label = format!("lateral {kind} = 0");
+        assert!(
+            optimizer::check::check_design(&case.problem, &proven).pass(),
+            "{label}: check proves {proven:?}"
+        );
+        let solution = case.solved();
+        assert_eq!(solution.status, Status::Optimal, "{label}");
+        assert_eq!(solution.points.len(), FRONT_POINTS, "{label}");
+        assert!(
+            solution.points[0].wheel.fraction <= proven.fraction,
+            "{label}"
+        );
+        for (p, q) in solution.points.iter().zip(&plain.points) {
+            assert_eq!(p.wheel, q.wheel, "{label}: the front of plain stability");
+        }
         assert_meets_everywhere(&case, &solution.points, &label);
     }
 }

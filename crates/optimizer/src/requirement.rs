@@ -123,17 +123,24 @@ impl Requirement {
         }
     }
 
-    /// The requirement moved inwards by the relative `slack`, and a bound
-    /// of 0 to `slack` itself (η and ζ are pure numbers, σ in 1/s): what
-    /// the solver sizes for, so that the design it places meets the
+    /// The requirement moved inwards by the relative `slack`: what the
+    /// solver sizes for, so that the design it places meets the
     /// requirement by more than rounding, and its proof does not have to
-    /// resolve a margin of zero. A mode at the edge of stability (η within
-    /// rounding of 0, as a nearly neutral pitch mode can be) is sized away
-    /// from it instead of being placed where no proof can tell.
+    /// resolve a margin of zero. A bound of 0 of any kind is plain
+    /// stability, proven as `Δ3 > 0` ([`Requirement::region`]); it is
+    /// sized as `η ≥ slack`, so that a mode at the edge of stability (η
+    /// within rounding of 0, as a nearly neutral pitch mode can be) is
+    /// sized away from it instead of being placed where no proof can tell.
+    /// (As `ζ ≥ slack` it left a sector test no proof could resolve: a
+    /// front of 3 points where 30 exist.)
     pub fn tightened(&self, slack: f64) -> Requirement {
-        let value = if self.value == 0.0 && self.kind.larger_is_better() {
-            slack
-        } else if self.kind.larger_is_better() {
+        if self.value == 0.0 && self.kind.larger_is_better() {
+            return Requirement {
+                kind: Kind::Hurwitz,
+                value: slack,
+            };
+        }
+        let value = if self.kind.larger_is_better() {
             self.value * (1.0 + slack)
         } else {
             self.value / (1.0 + slack)
