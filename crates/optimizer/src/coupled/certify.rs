@@ -26,7 +26,7 @@ use crate::proof::Outcome;
 use crate::requirement::{Kind, Requirement};
 use crate::solver::{
     Active, CoupledCheck, CoupledReport, CoupledVerdict, FrontPoint, ModeReport, PROOF_METHOD,
-    Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Verdict, mode_reports,
+    Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Verdict, active_limits, mode_reports,
 };
 
 use super::sizing::{CoupledSizing, Design};
@@ -295,10 +295,6 @@ impl CoupledSizing<'_> {
             })
         };
         let of = |checks: &[RequirementCheck]| checks.iter().map(|c| c.requirement).collect();
-        // At a limit to within the gap pitch-axis designs are optimal to, as
-        // there (`solver::certify`).
-        let tolerance = self.settings.optimality_gap.max(1e-8);
-        let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300);
         let mut active = Vec::new();
         let coupled_requirements = coupled.checks.iter().map(|c| c.requirement).collect();
         if binding(coupled_requirements, &|kind| {
@@ -314,19 +310,12 @@ impl CoupledSizing<'_> {
         }) {
             active.push(Active::LongitudinalMargin);
         }
-        if close(wheel.radius, d.radius_limit) {
-            active.push(Active::MaxRadius);
-        } else if close(wheel.radius, bounds.radius.lo) {
-            active.push(Active::MinRadius);
-        }
-        if wheel.spin > 0.0 && close(wheel.tip_speed(), bounds.max_tip_speed) {
-            active.push(Active::MaxTipSpeed);
-        }
-        if close(wheel.fraction, bounds.weight_fraction.lo) {
-            active.push(Active::MinFraction);
-        } else if close(wheel.fraction, bounds.weight_fraction.hi) {
-            active.push(Active::MaxFraction);
-        }
+        active.extend(active_limits(
+            &wheel,
+            bounds,
+            d.radius_limit,
+            self.settings.optimality_gap,
+        ));
         let (yaw_limit, roll_limit) = self.space.at_limits(&d.coords);
         if yaw_limit {
             active.push(Active::TiltToYawLimit);

@@ -7,6 +7,7 @@ use model::{Mode, Wheel};
 
 use crate::envelope::{self, EnvelopePoint};
 use crate::margins::DesignMargins;
+use crate::problem::WheelBounds;
 use crate::proof::{EnclosedDesign, Outcome};
 use crate::requirement::{Kind, Requirement};
 
@@ -227,11 +228,6 @@ impl Sizing<'_> {
         }
         let mass = self.problem.system.mass(&wheel);
         let bounds = &self.problem.wheel;
-        // A limit is active when the design is at it to within the gap the
-        // design is optimal to: the lightest wheel polished to that gap can
-        // stop 1e-7 short of the tip-speed limit that decides it.
-        let tolerance = self.settings.optimality_gap.max(1e-8);
-        let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300);
         let mut active = Vec::new();
         if c.s_min > 0.0 {
             active.push(Active::LateralMargin);
@@ -246,19 +242,12 @@ impl Sizing<'_> {
         if binding(&longitudinal) {
             active.push(Active::LongitudinalMargin);
         }
-        if close(wheel.radius, bounds.radius.hi) {
-            active.push(Active::MaxRadius);
-        } else if close(wheel.radius, bounds.radius.lo) {
-            active.push(Active::MinRadius);
-        }
-        if wheel.spin > 0.0 && close(wheel.tip_speed(), bounds.max_tip_speed) {
-            active.push(Active::MaxTipSpeed);
-        }
-        if close(wheel.fraction, bounds.weight_fraction.lo) {
-            active.push(Active::MinFraction);
-        } else if close(wheel.fraction, bounds.weight_fraction.hi) {
-            active.push(Active::MaxFraction);
-        }
+        active.extend(active_limits(
+            &wheel,
+            bounds,
+            bounds.radius.hi,
+            self.settings.optimality_gap,
+        ));
         Ok(FrontPoint {
             wheel,
             wheel_weight: wheel.fraction * self.problem.system.load.weight,
@@ -270,4 +259,34 @@ impl Sizing<'_> {
             coupled: None,
         })
     }
+}
+
+/// The wheel's limits a design is at: radius (`radius_limit` the largest
+/// that fits, which a tilted axis can lower), tip speed and weight
+/// fraction. A limit is active when the design is at it to within the gap
+/// the design is optimal to: the lightest wheel polished to that gap can
+/// stop 1e-7 short of the tip-speed limit that decides it.
+pub(crate) fn active_limits(
+    wheel: &Wheel,
+    bounds: &WheelBounds,
+    radius_limit: f64,
+    optimality_gap: f64,
+) -> Vec<Active> {
+    let tolerance = optimality_gap.max(1e-8);
+    let close = |a: f64, b: f64| (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300);
+    let mut active = Vec::new();
+    if close(wheel.radius, radius_limit) {
+        active.push(Active::MaxRadius);
+    } else if close(wheel.radius, bounds.radius.lo) {
+        active.push(Active::MinRadius);
+    }
+    if wheel.spin > 0.0 && close(wheel.tip_speed(), bounds.max_tip_speed) {
+        active.push(Active::MaxTipSpeed);
+    }
+    if close(wheel.fraction, bounds.weight_fraction.lo) {
+        active.push(Active::MinFraction);
+    } else if close(wheel.fraction, bounds.weight_fraction.hi) {
+        active.push(Active::MaxFraction);
+    }
+    active
 }

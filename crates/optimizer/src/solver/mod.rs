@@ -16,6 +16,7 @@
 //! * An infeasible problem is diagnosed ([`diagnose`]).
 
 mod certify;
+pub(crate) use certify::active_limits;
 mod design;
 mod diagnose;
 mod exchange;
