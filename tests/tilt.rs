@@ -189,6 +189,52 @@ fn a_tilted_front_under_damping_and_half_time_meets_both_on_a_dense_grid() {
     verify_front(&problem);
 }
 
+/// front.csv carries each point's axis, tilt angles and coupled worst
+/// cases as front.json does, and the method of each coupled requirement
+/// (empty for a kind not required).
+fn csv_matches_json(csv_bytes: &[u8], points: &[serde_json::Value]) {
+    let mut reader = csv::Reader::from_reader(csv_bytes);
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), points.len());
+    let cell = |row: &csv::StringRecord, name: &str| -> String {
+        let k = header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name}"));
+        row[k].to_owned()
+    };
+    let float = |text: String| text.parse::<f64>().unwrap();
+    for (k, (row, p)) in rows.iter().zip(points).enumerate() {
+        for (i, axis) in ["axis_x", "axis_y", "axis_z"].into_iter().enumerate() {
+            assert_eq!(
+                float(cell(row, axis)),
+                p["axis"][i].as_f64().unwrap(),
+                "{k}"
+            );
+        }
+        for angle in ["tilt_to_yaw", "tilt_to_roll"] {
+            assert_eq!(float(cell(row, angle)), p[angle].as_f64().unwrap(), "{k}");
+        }
+        for kind in ["damping", "decay_rate", "half_time"] {
+            let json = &p["coupled"][kind];
+            for (column, key) in [
+                (format!("coupled_{kind}"), "value"),
+                (format!("coupled_{kind}_drag_to_weight"), "drag_to_weight"),
+                (format!("coupled_{kind}_cable_length"), "cable_length"),
+            ] {
+                assert_eq!(
+                    float(cell(row, &column)),
+                    json[key].as_f64().unwrap(),
+                    "{k}"
+                );
+            }
+            let method = json["method"].as_str().unwrap_or("");
+            assert_eq!(cell(row, &format!("coupled_{kind}_method")), method, "{k}");
+        }
+    }
+}
+
 /// Solves `problem` and checks every point of its front.json against
 /// companion-matrix roots on a 61 × 61 grid: each coupled requirement met,
 /// the reported worst decay rate the value at its reported place, the
@@ -201,6 +247,7 @@ fn verify_front(problem: &Problem) {
         serde_json::from_slice(&report::front_json(problem, &solution)).unwrap();
     let points = json["points"].as_array().unwrap();
     assert!(points.len() >= 2);
+    csv_matches_json(&report::front_csv(problem, &solution), points);
     let AxisBounds::Tilt {
         tilt_to_yaw,
         tilt_to_roll,

@@ -3,7 +3,7 @@
 
 use std::collections::BTreeMap;
 
-use model::{Mode, SlungLoad, Units};
+use model::{Mode, SlungLoad, SpinAxis, Units};
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
@@ -21,12 +21,19 @@ use crate::run::RunId;
 /// The version of slungwheel that wrote a file.
 pub const TOOL_VERSION: &str = env!("CARGO_PKG_VERSION");
 
+/// The kinds of requirement on the coupled motion, in `front.csv` order.
+const COUPLED_KINDS: [Kind; 3] = [Kind::Damping, Kind::DecayRate, Kind::HalfTime];
+
 /// The columns of `front.csv`, in order: the design and both modes' worst
 /// `η` with where it occurs (the 13 original columns, names and order
 /// kept for users' scripts), the airspeeds of those worst cases, then for
 /// each mode the worst `ζ`, `σ` and `t½` with where each occurs, each
 /// mode's proven bound of every requirement kind (empty when not
-/// required), the active constraints, `dE/dW1` and the unit system.
+/// required), the active constraints, `dE/dW1` and the unit system; then
+/// the spin axis and its tilt angles, and the coupled motion's worst `ζ`,
+/// `σ` and `t½`, where each occurs and how its requirement was met (empty
+/// when the problem states no coupled requirement). Columns are only ever
+/// added at the end, before `run_id`.
 pub fn front_csv_header() -> String {
     let mut columns: Vec<String> = [
         "wheel_weight",
@@ -62,6 +69,15 @@ pub fn front_csv_header() -> String {
         }
     }
     columns.extend(["active", "de_dw1", "units"].map(String::from));
+    columns.extend(["axis_x", "axis_y", "axis_z", "tilt_to_yaw", "tilt_to_roll"].map(String::from));
+    for kind in COUPLED_KINDS {
+        let name = format!("coupled_{}", kind.name());
+        columns.push(name.clone());
+        columns.push(format!("{name}_drag_to_weight"));
+        columns.push(format!("{name}_airspeed"));
+        columns.push(format!("{name}_cable_length"));
+        columns.push(format!("{name}_method"));
+    }
     columns.join(",")
 }
 
@@ -615,6 +631,41 @@ fn csv_row(problem: &Problem, point: &FrontPoint, de_dw1: Option<f64>) -> Vec<St
     row.push(active.join(";"));
     row.push(de_dw1.map_or_else(String::new, number));
     row.push(system.units.name().to_owned());
+    let (axis, tilt_to_yaw, tilt_to_roll) = match &point.coupled {
+        Some(c) => (c.axis, c.tilt_to_yaw, c.tilt_to_roll),
+        None => (SpinAxis::Pitch.unit_vector(), 0.0, 0.0),
+    };
+    row.extend(axis.map(number));
+    row.extend([tilt_to_yaw, tilt_to_roll].map(number));
+    for kind in COUPLED_KINDS {
+        match point
+            .coupled
+            .as_ref()
+            .and_then(|c| Some((c, c.worst(kind)?)))
+        {
+            Some((coupled, p)) => {
+                row.extend(
+                    [
+                        p.value,
+                        p.drag_to_weight,
+                        system.airspeed(p.drag_to_weight),
+                        p.cable_length,
+                    ]
+                    .map(number),
+                );
+                row.push(
+                    coupled
+                        .check_of(kind)
+                        .map_or_else(String::new, |c| match c.verdict {
+                            CoupledVerdict::Proven(_) => "proven".to_owned(),
+                            CoupledVerdict::Sampled(s) => s.method.to_owned(),
+                            _ => String::new(),
+                        }),
+                );
+            }
+            None => row.extend(std::iter::repeat_n(String::new(), 5)),
+        }
+    }
     row
 }
 
@@ -927,6 +978,24 @@ mod tests {
         );
         // Not required: an empty cell.
         assert_eq!(&first[column("lateral_damping_proven")], "");
+        // The pitch axis, and no coupled motion to report.
+        let cells = |names: &[&str]| {
+            names
+                .iter()
+                .map(|n| first[column(n)].to_owned())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            cells(&["axis_x", "axis_y", "axis_z", "tilt_to_yaw", "tilt_to_roll"]),
+            ["0", "1", "0", "0", "0"]
+        );
+        assert_eq!(
+            cells(&["coupled_decay_rate", "coupled_decay_rate_method"]),
+            ["", ""]
+        );
+        // Columns are added at the end: `units` keeps its place after
+        // `active` and `de_dw1`.
+        assert_eq!(column("units"), column("active") + 2);
     }
 
     #[test]
