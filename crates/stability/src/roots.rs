@@ -9,7 +9,9 @@
 use std::cmp::Ordering;
 use std::f64::consts::TAU;
 
-use nalgebra::{Complex, DMatrix};
+use nalgebra::Complex;
+#[cfg(test)]
+use nalgebra::DMatrix;
 
 use crate::error::{StabilityError, check_coefficients};
 use crate::poly::Poly;
@@ -280,6 +282,9 @@ fn eigenvalues(p: &Poly) -> Option<Vec<Complex<f64>>> {
     RETRY_SHIFTS.iter().find_map(|fraction| {
         // The roots of p(λ − σ) are those of p plus σ.
         let sigma = fraction * root_scale;
+        if sigma == 0.0 {
+            return companion_eigenvalues(&p.coeffs);
+        }
         let shifted = companion_eigenvalues(&p.shift(sigma).coeffs)?;
         Some(shifted.into_iter().map(|z| z - sigma).collect())
     })
@@ -291,53 +296,265 @@ fn companion_eigenvalues(a: &[f64]) -> Option<Vec<Complex<f64>>> {
     let n = a.len() - 1;
     let mut companion = companion_matrix(a);
     balance(&mut companion);
-    // LAPACK's budget: 30 QR sweeps per eigenvalue.
-    let schur = companion.try_schur(f64::EPSILON, 30 * n.max(10))?;
-    let eigenvalues: Vec<_> = schur.complex_eigenvalues().iter().copied().collect();
+    // A diagonal similarity keeps the companion matrix upper Hessenberg.
+    let eigenvalues = hessenberg_eigenvalues(companion)?;
+    debug_assert_eq!(eigenvalues.len(), n);
     eigenvalues
         .iter()
         .all(|z| z.re.is_finite() && z.im.is_finite())
         .then_some(eigenvalues)
 }
 
+/// QR sweeps allowed per eigenvalue (of at least ten), as LAPACK allows.
+const SWEEPS_PER_EIGENVALUE: usize = 30;
+
+/// Sweeps without a deflation after which an exceptional shift is made.
+const EXCEPTIONAL_EVERY: usize = 10;
+
+/// The eigenvalues of an upper Hessenberg matrix by Francis's implicitly
+/// shifted double QR iteration (Golub and Van Loan, *Matrix Computations*,
+/// §7.5), without accumulating the orthogonal factor: a companion matrix is
+/// Hessenberg already, and only its eigenvalues are wanted, so neither the
+/// Hessenberg reduction nor the Schur vectors of a general solver are
+/// paid for. Complex eigenvalues come in exact conjugate pairs, real ones
+/// with a zero imaginary part. `None` when the sweeps exceed
+/// [`SWEEPS_PER_EIGENVALUE`] per eigenvalue.
+fn hessenberg_eigenvalues(m: Square) -> Option<Vec<Complex<f64>>> {
+    let n = m.n;
+    let mut h = m.entries;
+    let at = |i: usize, j: usize| i * n + j;
+    let mut eigenvalues = Vec::with_capacity(n);
+    // The norm of the Hessenberg part, the scale for a zero diagonal.
+    let norm: f64 = (0..n)
+        .flat_map(|i| (i.saturating_sub(1)..n).map(move |j| (i, j)))
+        .map(|(i, j)| h[at(i, j)].abs())
+        .sum();
+    // Exceptional shifts are applied to the matrix and added back here.
+    let mut shift_total = 0.0;
+    // The active block is rows and columns `low..=high`; eigenvalues are
+    // split off at its bottom.
+    let mut high = n;
+    let mut budget = SWEEPS_PER_EIGENVALUE * n.max(10);
+    while high > 0 {
+        let last = high - 1;
+        let mut sweeps = 0;
+        loop {
+            // The block's top: the lowest negligible subdiagonal entry.
+            let mut low = last;
+            while low > 0 {
+                let mut scale = h[at(low - 1, low - 1)].abs() + h[at(low, low)].abs();
+                if scale == 0.0 {
+                    scale = norm;
+                }
+                if h[at(low, low - 1)].abs() <= f64::EPSILON * scale {
+                    h[at(low, low - 1)] = 0.0;
+                    break;
+                }
+                low -= 1;
+            }
+            let x = h[at(last, last)];
+            if low == last {
+                // A 1 × 1 block: one real eigenvalue.
+                eigenvalues.push(Complex::new(x + shift_total, 0.0));
+                high -= 1;
+                break;
+            }
+            let y = h[at(last - 1, last - 1)];
+            let w = h[at(last, last - 1)] * h[at(last - 1, last)];
+            if low == last - 1 {
+                // A 2 × 2 block: two real eigenvalues or a conjugate pair,
+                // from its characteristic quadratic without cancellation.
+                let p = 0.5 * (y - x);
+                let q = p * p + w;
+                let z = q.abs().sqrt();
+                let base = x + shift_total;
+                if q >= 0.0 {
+                    let z = p + z.copysign(p);
+                    let first = base + z;
+                    let second = if z != 0.0 { base - w / z } else { first };
+                    eigenvalues.push(Complex::new(first, 0.0));
+                    eigenvalues.push(Complex::new(second, 0.0));
+                } else {
+                    eigenvalues.push(Complex::new(base + p, z));
+                    eigenvalues.push(Complex::new(base + p, -z));
+                }
+                high -= 2;
+                break;
+            }
+            if budget == 0 {
+                return None;
+            }
+            budget -= 1;
+            let (mut x, mut y, mut w) = (x, y, w);
+            if sweeps > 0 && sweeps % EXCEPTIONAL_EVERY == 0 {
+                // An exceptional shift breaks the cycles a symmetric
+                // spectrum (λ⁴ − 1, λ⁶ + 1) would otherwise settle into.
+                shift_total += x;
+                for i in 0..=last {
+                    h[at(i, i)] -= x;
+                }
+                let s = h[at(last, last - 1)].abs() + h[at(last - 1, last - 2)].abs();
+                x = 0.75 * s;
+                y = x;
+                w = -0.4375 * s * s;
+            }
+            sweeps += 1;
+            // The first column of (H − s1)(H − s2) for the two shifts (the
+            // eigenvalues of the trailing 2 × 2 block), started where two
+            // consecutive subdiagonal entries are small enough for the
+            // sweep to begin there.
+            let mut start = last - 2;
+            let (mut p, mut q, mut r);
+            loop {
+                let z = h[at(start, start)];
+                let (rr, ss) = (x - z, y - z);
+                p = (rr * ss - w) / h[at(start + 1, start)] + h[at(start, start + 1)];
+                q = h[at(start + 1, start + 1)] - z - rr - ss;
+                r = h[at(start + 2, start + 1)];
+                let size = p.abs() + q.abs() + r.abs();
+                p /= size;
+                q /= size;
+                r /= size;
+                if start == low {
+                    break;
+                }
+                let coupling = h[at(start, start - 1)].abs() * (q.abs() + r.abs());
+                let local = p.abs()
+                    * (h[at(start - 1, start - 1)].abs()
+                        + z.abs()
+                        + h[at(start + 1, start + 1)].abs());
+                if coupling <= f64::EPSILON * local {
+                    break;
+                }
+                start -= 1;
+            }
+            for i in start + 2..=last {
+                h[at(i, i - 2)] = 0.0;
+                if i != start + 2 {
+                    h[at(i, i - 3)] = 0.0;
+                }
+            }
+            // Chase the bulge down with 3 × 3 Householder reflections.
+            for k in start..last {
+                let mut size = 1.0;
+                if k != start {
+                    p = h[at(k, k - 1)];
+                    q = h[at(k + 1, k - 1)];
+                    r = if k + 1 != last {
+                        h[at(k + 2, k - 1)]
+                    } else {
+                        0.0
+                    };
+                    size = p.abs() + q.abs() + r.abs();
+                    if size != 0.0 {
+                        p /= size;
+                        q /= size;
+                        r /= size;
+                    }
+                }
+                let s = (p * p + q * q + r * r).sqrt().copysign(p);
+                if s == 0.0 {
+                    continue;
+                }
+                if k == start {
+                    if low != start {
+                        h[at(k, k - 1)] = -h[at(k, k - 1)];
+                    }
+                } else {
+                    h[at(k, k - 1)] = -s * size;
+                }
+                p += s;
+                let (vx, vy, vz) = (p / s, q / s, r / s);
+                let (q2, r2) = (q / p, r / p);
+                let third = k + 1 != last;
+                // From the left, on rows k..k+2 of the active columns.
+                let (above, below) = h.split_at_mut((k + 1) * n);
+                let row_k = &mut above[k * n + k..=k * n + last];
+                let (next, further) = below.split_at_mut(n);
+                let row_k1 = &mut next[k..=last];
+                if third {
+                    let row_k2 = &mut further[k..=last];
+                    for ((a, b), c) in row_k.iter_mut().zip(row_k1).zip(row_k2) {
+                        let t = *a + q2 * *b + r2 * *c;
+                        *c -= t * vz;
+                        *b -= t * vy;
+                        *a -= t * vx;
+                    }
+                } else {
+                    for (a, b) in row_k.iter_mut().zip(row_k1) {
+                        let t = *a + q2 * *b;
+                        *b -= t * vy;
+                        *a -= t * vx;
+                    }
+                }
+                // From the right, on columns k..k+2 of the active rows.
+                for i in low..=last.min(k + 3) {
+                    let row = &mut h[i * n + k..i * n + k + if third { 3 } else { 2 }];
+                    let mut t = vx * row[0] + vy * row[1];
+                    if third {
+                        t += vz * row[2];
+                        row[2] -= t * r2;
+                    }
+                    row[1] -= t * q2;
+                    row[0] -= t;
+                }
+            }
+        }
+    }
+    Some(eigenvalues)
+}
+
+/// A square matrix stored by rows: entry `(i, j)` is `entries[i * n + j]`.
+#[derive(Debug, Clone, PartialEq)]
+struct Square {
+    n: usize,
+    entries: Vec<f64>,
+}
+
+impl Square {
+    fn get(&self, i: usize, j: usize) -> f64 {
+        self.entries[i * self.n + j]
+    }
+
+    #[cfg(test)]
+    fn to_dmatrix(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
+    }
+}
+
 /// The companion matrix of `a0 λⁿ + … + an`: first row `−a1/a0 … −an/a0`,
 /// ones on the subdiagonal. Its characteristic polynomial is `p/a0`.
-fn companion_matrix(a: &[f64]) -> DMatrix<f64> {
+fn companion_matrix(a: &[f64]) -> Square {
     let n = a.len() - 1;
-    DMatrix::from_fn(n, n, |i, j| match i {
-        0 => -a[j + 1] / a[0],
-        _ if i == j + 1 => 1.0,
-        _ => 0.0,
-    })
+    let mut entries = vec![0.0; n * n];
+    for j in 0..n {
+        entries[j] = -a[j + 1] / a[0];
+    }
+    for i in 1..n {
+        entries[i * n + i - 1] = 1.0;
+    }
+    Square { n, entries }
 }
 
 /// Parlett–Reinsch balancing: a diagonal similarity `D⁻¹ M D`, with `D` made
 /// of powers of 2, that brings each row's and column's off-diagonal norms
 /// close. It changes no eigenvalue and, being exact in binary, adds no
 /// rounding error, but it lets QR resolve roots of very different sizes.
-fn balance(m: &mut DMatrix<f64>) {
+fn balance(m: &mut Square) {
     const RADIX: f64 = 2.0;
     // Rescale only when it cuts the row + column norm by at least 5 %, so
     // the sweeps stop.
     const WORTHWHILE: f64 = 0.95;
-    let n = m.nrows();
+    let n = m.n;
     let mut converged = false;
     while !converged {
         converged = true;
         for i in 0..n {
-            let off_diagonal = |v: f64, k: usize| if k == i { 0.0 } else { v.abs() };
-            let column: f64 = m
-                .column(i)
-                .iter()
-                .enumerate()
-                .map(|(k, &v)| off_diagonal(v, k))
-                .sum();
-            let row: f64 = m
-                .row(i)
-                .iter()
-                .enumerate()
-                .map(|(k, &v)| off_diagonal(v, k))
-                .sum();
+            let (mut column, mut row) = (0.0, 0.0);
+            for k in (0..n).filter(|&k| k != i) {
+                column += m.get(k, i).abs();
+                row += m.get(i, k).abs();
+            }
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -355,8 +572,10 @@ fn balance(m: &mut DMatrix<f64>) {
             }
             if (scaled + row) / f < WORTHWHILE * (column + row) {
                 converged = false;
-                m.row_mut(i).scale_mut(1.0 / f);
-                m.column_mut(i).scale_mut(f);
+                for k in 0..n {
+                    m.entries[i * n + k] /= f;
+                    m.entries[k * n + i] *= f;
+                }
             }
         }
     }
@@ -495,14 +714,132 @@ mod tests {
     }
 
     #[test]
+    fn the_double_shift_qr_alone_converges_on_symmetric_spectra() {
+        // λⁿ ± 1: every eigenvalue on the unit circle, symmetric about 0,
+        // where a QR without exceptional shifts cycles for ever.
+        for degree in 2..=16 {
+            for constant in [1.0, -1.0] {
+                let mut a = vec![0.0; degree + 1];
+                a[0] = 1.0;
+                a[degree] = constant;
+                let found = companion_eigenvalues(&a)
+                    .unwrap_or_else(|| panic!("λ^{degree} + {constant} did not converge"));
+                assert_eq!(found.len(), degree);
+                for z in &found {
+                    // zⁿ = −constant, to rounding.
+                    let power = z.powu(degree as u32);
+                    assert!(
+                        (power + constant).norm() < 1e-13,
+                        "λ^{degree} + {constant}: {z}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_double_shift_qr_has_exact_conjugate_pairs_and_real_roots() {
+        // Roots −1 … −5 and −0.5 ± 3i, −2 ± 0.1i: degree 9.
+        let roots: Vec<Complex<f64>> = (1..=5)
+            .map(|k| c(-(k as f64), 0.0))
+            .chain([c(-0.5, 3.0), c(-0.5, -3.0), c(-2.0, 0.1), c(-2.0, -0.1)])
+            .collect();
+        let p = Poly::from_roots(&roots);
+        let found = companion_eigenvalues(&p.coeffs).expect("converges");
+        let (real, complex): (Vec<Complex<f64>>, Vec<Complex<f64>>) =
+            found.iter().partition(|z| z.im == 0.0);
+        assert_eq!((real.len(), complex.len()), (5, 4), "{found:?}");
+        for z in &complex {
+            assert!(found.contains(&z.conj()), "{z} without its exact conjugate");
+        }
+        for truth in &roots {
+            let nearest = found
+                .iter()
+                .map(|z| (z - truth).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-9, "{truth}: {found:?}");
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn the_double_shift_qr_agrees_with_nalgebras_schur(
+            coefficients in proptest::collection::vec(-10.0f64..10.0, 5..=16),
+            lead in 0.1f64..10.0,
+        ) {
+            // An independent eigenvalue solver: nalgebra's Schur
+            // decomposition (Hessenberg reduction and its own QR), on the
+            // same balanced companion matrix.
+            let mut a = vec![lead];
+            a.extend(coefficients);
+            proptest::prop_assume!(*a.last().unwrap() != 0.0);
+            let mut companion = companion_matrix(&a);
+            balance(&mut companion);
+            let theirs = companion.to_dmatrix().try_schur(f64::EPSILON, 3000);
+            proptest::prop_assume!(theirs.is_some());
+            let theirs: Vec<Complex<f64>> =
+                theirs.unwrap().complex_eigenvalues().iter().copied().collect();
+            let ours = hessenberg_eigenvalues(companion).expect("converges");
+            proptest::prop_assert_eq!(ours.len(), theirs.len());
+            // Each of ours near one of theirs, relative to the root size
+            // and the separation from the others (a cluster of nearby
+            // roots is ill-conditioned for both).
+            for z in &ours {
+                let mut distances: Vec<f64> = theirs.iter().map(|t| (z - t).norm()).collect();
+                distances.sort_by(f64::total_cmp);
+                let separation = distances.get(1).copied().unwrap_or(1.0);
+                proptest::prop_assume!(separation > 1e-2 * (1.0 + z.norm()));
+                proptest::prop_assert!(
+                    distances[0] <= 1e-9 * (1.0 + z.norm()),
+                    "{z}: ours {ours:?}, theirs {theirs:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn equal_real_parts_keep_pairs_together() {
         // (λ + 1)(λ² + 2λ + 2)(λ² + 2λ + 5): −1, −1 ± i, −1 ± 2i.
         let p = Poly::new(vec![1.0, 1.0])
             .mul(&Poly::new(vec![1.0, 2.0, 2.0]))
             .mul(&Poly::new(vec![1.0, 2.0, 5.0]));
         let found = values(&p.coeffs);
-        let imaginary: Vec<f64> = found.iter().map(|z| z.im.round()).collect();
-        assert_eq!(imaginary, [0.0, 1.0, -1.0, 2.0, -2.0], "{found:?}");
+        // The values, to rounding (all real parts are −1).
+        let mut by_imaginary = found.clone();
+        by_imaginary.sort_by(|a, b| a.im.total_cmp(&b.im));
+        let truth = [
+            c(-1.0, -2.0),
+            c(-1.0, -1.0),
+            c(-1.0, 0.0),
+            c(-1.0, 1.0),
+            c(-1.0, 2.0),
+        ];
+        assert!(
+            worst_relative_error(&by_imaginary, &truth) < 1e-14,
+            "{found:?}"
+        );
+        // The order: real parts descending (as computed: they may differ
+        // in the last bit); the same real part, |Im λ| ascending; each pair
+        // adjacent, exact conjugates, the positive member first.
+        for (k, pair) in found.windows(2).enumerate() {
+            let (a, b) = (pair[0], pair[1]);
+            assert!(
+                a.re > b.re || a.re == b.re && a.im.abs() <= b.im.abs(),
+                "{k}: {found:?}"
+            );
+        }
+        let mut k = 0;
+        while k < found.len() {
+            if found[k].im == 0.0 {
+                k += 1;
+            } else {
+                assert!(
+                    found[k].im > 0.0 && found[k + 1] == found[k].conj(),
+                    "{found:?}"
+                );
+                k += 2;
+            }
+        }
     }
 
     #[test]
@@ -544,6 +881,7 @@ mod tests {
         let plain = companion_matrix(&a);
         let mut balanced = plain.clone();
         balance(&mut balanced);
+        let (plain, balanced) = (plain.to_dmatrix(), balanced.to_dmatrix());
         let spread = |m: &DMatrix<f64>| {
             m.abs().max()
                 / m.iter()

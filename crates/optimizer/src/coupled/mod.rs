@@ -21,7 +21,9 @@
 //!   on: along the pitch axis every coupled requirement is proven over the
 //!   continuous envelope, of both quartics; off it, it is only sampled, on
 //!   a denser grid. A design whose certificate finds a failing point is
-//!   solved again with it learned; one that cannot be decided is left out.
+//!   solved again once the sweep is done, with every point any
+//!   certificate found failing learned; one that cannot be decided is
+//!   left out.
 //!
 //! The lightest wheel is the least weight at which some radius and axis
 //! needs no more than the tip speed's spin, found by a scan upward from
@@ -39,6 +41,7 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use model::{Mode, SpinAxis, Wheel};
+use rayon::prelude::*;
 
 use crate::envelope::EnvelopePoint;
 use crate::problem::Problem;
@@ -167,24 +170,27 @@ pub(crate) fn solve(
         }
     });
     let mut points: Vec<(usize, FrontPoint)> = Vec::new();
+    let mut failed: Vec<(usize, Design)> = Vec::new();
     for (index, result) in proven.into_inner().expect("no panics hold the lock") {
         match result {
             Ok(point) => points.push((index, point)),
             Err(at) => {
-                let Some(&(_, d)) = designs.iter().find(|(i, _)| *i == index) else {
-                    continue;
-                };
                 if let Some((delta, l)) = at {
                     sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l));
                 }
-                if let Some(repaired) = sizing.design_at(&mut set, d.fraction, Some(d.coords))
-                    && let Ok(point) = sizing.front_point(&repaired)
-                {
-                    points.push((index, point));
-                }
+                failed.extend(designs.iter().find(|(i, _)| *i == index));
             }
         }
     }
+    // Every point a certificate found failing is learned before any design
+    // is solved again (neighbouring weights tend to fail near each other),
+    // so the repairs are independent and run in parallel.
+    points.par_extend(failed.par_iter().filter_map(|&(index, d)| {
+        let mut learned = set.clone();
+        let repaired = sizing.design_at(&mut learned, d.fraction, Some(d.coords))?;
+        let point = sizing.front_point(&repaired).ok()?;
+        Some((index, point))
+    }));
     points.sort_by_key(|&(index, _)| index);
     // A repaired point that needs more energy than a heavier one is
     // dominated after all.
