@@ -1,9 +1,12 @@
-//! Roots of a real polynomial, from the eigenvalues of its companion matrix.
+//! Roots of a real polynomial: a quartic by Ferrari's method, anything
+//! else from the eigenvalues of its companion matrix.
 //!
-//! nalgebra's QR iteration neither balances nor refines, so a polynomial
-//! whose coefficients span many decades would lose its small roots. Two
-//! steps make up for it: a Parlett–Reinsch balancing (a diagonal similarity
-//! by powers of 2, so it is exact) before the eigen solve, and a few Newton
+//! The companion matrix is upper Hessenberg already, so its eigenvalues
+//! come from Francis's double-shift QR iteration run on it directly, with
+//! no Schur vectors accumulated. A QR iteration alone would lose the small
+//! roots of a polynomial whose coefficients span many decades; two steps
+//! make up for it: a Parlett–Reinsch balancing (a diagonal similarity by
+//! powers of 2, so it is exact) before the iteration, and a few Newton
 //! steps on the polynomial itself after it.
 
 use std::cmp::Ordering;
@@ -263,11 +266,11 @@ fn largest_cubic_root(a: f64, b: f64, c: f64) -> Option<f64> {
     t.is_finite().then_some(t)
 }
 
-/// Shifts of the polynomial tried in turn, as fractions of its root scale.
-/// nalgebra's QR has no exceptional shifts and stalls when the roots are
-/// symmetric about 0 (λ⁴ − 1, λ⁶ + 1, …); moving them off-centre breaks
-/// the symmetry, and the Newton polish on the unshifted polynomial then
-/// removes the rounding the shift added.
+/// Shifts of the polynomial tried in turn, as fractions of its root scale,
+/// should the QR iteration exhaust its sweeps: moving the roots
+/// off-centre breaks a symmetry about 0 (λ⁴ − 1, λ⁶ + 1, …) that can stall
+/// a QR iteration even with exceptional shifts, and the Newton polish on
+/// the unshifted polynomial then removes the rounding the shift added.
 const RETRY_SHIFTS: [f64; 3] = [0.0, 0.5, -0.75];
 
 /// The roots of `p` (with `a0, an ≠ 0`) as eigenvalues, unpolished, or
@@ -695,7 +698,8 @@ mod tests {
 
     #[test]
     fn roots_symmetric_about_zero_do_not_stall_the_qr() {
-        // nalgebra's QR alone never converges on λ⁴ + 1 or λ⁸ − 1.
+        // Symmetric about 0: a QR iteration without exceptional shifts
+        // never converges on λ⁴ + 1 or λ⁸ − 1.
         for degree in [4, 6, 8, 10] {
             for constant in [1.0, -1.0, 1e6] {
                 let mut a = vec![0.0; degree + 1];
