@@ -194,6 +194,20 @@ impl std::ops::Div for Dd {
 /// numbers (mass properties, flight condition and derivatives as the model
 /// states them), sharing no code with the model crate's expansion.
 fn exact_quartic(problem: &Problem, wheel: &Wheel, mode: Mode, delta: f64, l: f64) -> [Dd; 5] {
+    exact_quartic_terms(problem, wheel, mode, delta, l)
+        .map(|terms| terms.into_iter().fold(Dd::from(0.0), |sum, t| sum + t))
+}
+
+/// The terms of each coefficient of [`exact_quartic`], in double-double:
+/// their sum is the coefficient, the sum of their sizes the scale its
+/// rounding in `f64` is relative to.
+fn exact_quartic_terms(
+    problem: &Problem,
+    wheel: &Wheel,
+    mode: Mode,
+    delta: f64,
+    l: f64,
+) -> [Vec<Dd>; 5] {
     let k = Dd::from;
     let (load, aero) = (&problem.system.load, &problem.system.aero);
     let weight = k(load.weight);
@@ -238,18 +252,18 @@ fn exact_quartic(problem: &Problem, wheel: &Wheel, mode: Mode, delta: f64, l: f6
     let l2 = l * l;
     match mode {
         Mode::Longitudinal => [
-            m * b_pitch * l2,
-            -(a * a * b_pitch * zw + h * h * b_pitch * xu),
-            -(l2 * m * u0 * mw + l2 / a * b_pitch * x0),
-            h * h * u0 * xu * mw + a * a * mw * x0,
-            l2 / a * x0 * u0 * mw,
+            vec![m * b_pitch * l2],
+            vec![-(a * a * b_pitch * zw), -(h * h * b_pitch * xu)],
+            vec![-(l2 * m * u0 * mw), -(l2 / a * b_pitch * x0)],
+            vec![h * h * u0 * xu * mw, a * a * mw * x0],
+            vec![l2 / a * x0 * u0 * mw],
         ],
         Mode::Lateral => [
-            m * c_yaw,
-            -(yv * c_yaw),
-            -(x0 * c_yaw / a) + nv * m * u0 + h2 * m / a_roll,
-            -(nv * x0 + h2 * yv / a_roll),
-            -(nv * u0 * x0 / a + h2 * x0 / (a * a_roll)),
+            vec![m * c_yaw],
+            vec![-(yv * c_yaw)],
+            vec![-(x0 * c_yaw / a), nv * m * u0, h2 * m / a_roll],
+            vec![-(nv * x0), -(h2 * yv / a_roll)],
+            vec![-(nv * u0 * x0 / a), -(h2 * x0 / (a * a_roll))],
         ],
     }
 }
@@ -826,8 +840,10 @@ proptest! {
     #![proptest_config(config!(256, "proofs_double_double.txt"))]
 
     /// The double-double quartics, written out here, are the model's: every
-    /// coefficient agrees to the model's rounding. (What vouches for either
-    /// expansion against matrices (1) and (2) is `tests/seed_equations.rs`.)
+    /// coefficient agrees to the model's rounding, which is relative to the
+    /// size of its terms (they cancel in a2 when Cnβ < 0). (What vouches
+    /// for either expansion against matrices (1) and (2) is
+    /// `tests/seed_equations.rs`.)
     #[test]
     fn the_double_double_quartics_are_the_models(
         spec in wide_spec(),
@@ -840,12 +856,14 @@ proptest! {
         let (delta, l) = (d.lo + at.0 * (d.hi - d.lo), c.lo + at.1 * (c.hi - c.lo));
         for mode in Mode::ALL {
             let model = quartic(&problem, &wheel, mode, delta, l);
-            let exact = exact_quartic(&problem, &wheel, mode, delta, l);
-            for (i, (m, e)) in model.iter().zip(exact).enumerate() {
-                let e = e.to_f64();
+            let terms = exact_quartic_terms(&problem, &wheel, mode, delta, l);
+            for (i, (m, terms)) in model.iter().zip(terms).enumerate() {
+                let size: f64 = terms.iter().map(|t| t.to_f64().abs()).sum();
+                let e = terms.into_iter().fold(Dd::from(0.0), |sum, t| sum + t).to_f64();
                 prop_assert!(
-                    (m - e).abs() <= 1e-13 * e.abs().max(1e-300),
-                    "{} a{i}: model {m}, double-double {e} at D/W {delta}, cable {l}",
+                    (m - e).abs() <= 1e-13 * size.max(1e-300),
+                    "{} a{i}: model {m}, double-double {e} (terms of size {size}) \
+                     at D/W {delta}, cable {l}",
                     mode.name()
                 );
             }
