@@ -236,7 +236,8 @@ fn csv_matches_json(csv_bytes: &[u8], points: &[serde_json::Value]) {
 }
 
 /// Solves `problem` and checks every point of its front.json against
-/// companion-matrix roots on a 61 × 61 grid: each coupled requirement met,
+/// companion-matrix roots on a 61 × 61 grid and 1201 points along each
+/// cable limit: each coupled requirement met,
 /// the reported worst decay rate the value at its reported place, the
 /// axis that of the reported angles, the front non-dominated.
 fn verify_front(problem: &Problem) {
@@ -298,6 +299,18 @@ fn verify_front(problem: &Problem) {
             let delta = along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i);
             for j in 0..n {
                 let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
+                let (decay, damping, _) = at(delta, l);
+                worst = worst.min(decay);
+                least_damping = least_damping.min(damping);
+            }
+        }
+        // And finely along both cable limits, where the worst cases of the
+        // coupled motion tend to lie: a valley at an interior D/W on the
+        // longest cable is narrower than the grid's spacing.
+        let fine = 1201;
+        for l in [env.cable_length.lo, env.cable_length.hi] {
+            for i in 0..fine {
+                let delta = along(env.drag_to_weight.lo, env.drag_to_weight.hi, fine, i);
                 let (decay, damping, _) = at(delta, l);
                 worst = worst.min(decay);
                 least_damping = least_damping.min(damping);

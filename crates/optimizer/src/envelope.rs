@@ -22,7 +22,7 @@ use crate::problem::Envelope;
 /// Grids with at least this many points are evaluated with rayon.
 const PARALLEL_POINTS: usize = 4096;
 /// How many of the grid's local minima are refined, lowest first.
-const REFINED_MINIMA: usize = 4;
+pub(crate) const REFINED_MINIMA: usize = 4;
 /// Relative position tolerance of the refinements: at a smooth minimum the
 /// value is then right to ~1e-16, and a minimum at an end of the range is
 /// the grid point itself.
@@ -346,6 +346,23 @@ fn search<F: EnvelopeFn>(
         .evaluations
         .set(counted.evaluations.get() + (n * m) as u64);
 
+    let best = refine_minima(counted, values, &deltas, &cables, below, refined);
+    GRID.with(|g| *g.borrow_mut() = buffer);
+    best
+}
+
+/// The least of the grid `values` (row-major, `values[i * m + j]` at
+/// `(deltas[i], cables[j])`), its `refined` lowest local minima below
+/// `below` refined within their neighbouring cells.
+fn refine_minima<F: EnvelopeFn>(
+    counted: &Counted<F>,
+    values: &[f64],
+    deltas: &[f64],
+    cables: &[f64],
+    below: f64,
+    refined: usize,
+) -> EnvelopePoint {
+    let (n, m) = (deltas.len(), cables.len());
     let point = |k: usize| EnvelopePoint {
         value: values[k],
         drag_to_weight: deltas[k / m],
@@ -390,8 +407,39 @@ fn search<F: EnvelopeFn>(
         };
         best = lower(best, refine(counted, rect, at_grid, i, j, n, m));
     }
-    GRID.with(|g| *g.borrow_mut() = buffer);
     best
+}
+
+/// The smallest value of `f` over the continuous envelope from a grid of
+/// its values already computed: `values[i * m + j]` at the `i`-th of
+/// `grid.drag_to_weight` evenly spaced D/W and the `j`-th of
+/// `grid.cable_length` cable lengths, both ends included (a value that is
+/// NaN counts as `−∞`), then its `refined` lowest local minima refined
+/// with `f`. For margins that share their costly part (the roots), so
+/// that one pass over the grid serves them all.
+pub fn minimize_from_grid<F: EnvelopeFn>(
+    envelope: &Envelope,
+    grid: GridSize,
+    values: &[f64],
+    refined: usize,
+    f: &F,
+) -> Minimum {
+    let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
+    assert_eq!(values.len(), n * m, "one value per grid point");
+    let deltas: Vec<f64> =
+        linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
+    let cables: Vec<f64> =
+        linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
+    let values: Vec<f64> = values
+        .iter()
+        .map(|&v| if v.is_nan() { f64::NEG_INFINITY } else { v })
+        .collect();
+    let counted = Counted::new(f);
+    let point = refine_minima(&counted, &values, &deltas, &cables, f64::INFINITY, refined);
+    Minimum {
+        point,
+        evaluations: counted.evaluations.get(),
+    }
 }
 
 /// Refines a grid minimum at index `(i, j)` within the cells around it:

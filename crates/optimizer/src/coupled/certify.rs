@@ -8,8 +8,9 @@
 //! ([`crate::proof`]).
 //!
 //! **Off it** the requirement is *sampled*: met at every point of a grid
-//! three times denser along each axis than the sizing's, the worst point
-//! of each margin refined locally. No proof is attempted there: the
+//! three times denser along each axis than the sizing's, the lowest local
+//! minima of each margin refined locally (the lowest grid point alone
+//! missed a valley at an interior D/W on the longest cable). No proof is attempted there: the
 //! degree-8 polynomial's Hurwitz minors are some `10⁻²⁴` of their terms
 //! (see [`stability::affine_family`]), and its roots cannot be enclosed one
 //! by one over boxes of any affordable size, because the longitudinal and
@@ -20,8 +21,8 @@ use model::coupled::{CoupledMass, SpinAxis, coupled_polynomial};
 use model::{FlightCondition, Mode, Wheel};
 use stability::affine_family::RootRegion;
 
-use crate::envelope::{self, EnvelopePoint, GridSize};
-use crate::problem::{Envelope, Range};
+use crate::envelope::{self, EnvelopePoint};
+use crate::problem::Range;
 use crate::proof::Outcome;
 use crate::requirement::{Kind, Requirement};
 use crate::solver::{
@@ -106,12 +107,14 @@ impl CoupledSizing<'_> {
     }
 
     /// Both margins' worst cases on a grid `factor` times denser per axis
-    /// than the sizing's (at least 2 × 2), each refined within the cells
-    /// around its grid minimum.
+    /// than the sizing's (at least 2 × 2), from one pass of roots over it,
+    /// each margin's lowest local minima then refined within their cells:
+    /// a valley between grid points (an interior D/W on the longest cable)
+    /// can sit below the lowest grid point's, elsewhere.
     fn worst(&self, mass: &CoupledMass, factor: usize) -> Worst {
         let env = &self.problem.envelope;
         let grid = self.settings.grid.denser(factor);
-        let (n, m) = (grid.drag_to_weight, grid.cable_length);
+        let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
         let at = |range: Range, i: usize, n: usize| {
             if i + 1 == n {
                 range.hi
@@ -119,43 +122,24 @@ impl CoupledSizing<'_> {
                 range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64
             }
         };
-        let nowhere = (f64::INFINITY, 0, 0);
-        let (mut decay, mut damping) = (nowhere, nowhere);
+        let (mut decay, mut damping) = (Vec::with_capacity(n * m), Vec::with_capacity(n * m));
         for i in 0..n {
             let delta = at(env.drag_to_weight, i, n);
             for j in 0..m {
                 let (d, z) = self.margins_at(mass, delta, at(env.cable_length, j, m));
-                if d < decay.0 {
-                    decay = (d, i, j);
-                }
-                if z < damping.0 {
-                    damping = (z, i, j);
-                }
+                decay.push(d);
+                damping.push(z);
             }
         }
-        let mut points = (n * m) as u64;
-        let mut refine = |(_, i, j): (f64, usize, usize), pick: fn((f64, f64)) -> f64| {
-            let around = |range: Range, k: usize, n: usize| Range {
-                lo: at(range, k.saturating_sub(1), n),
-                hi: at(range, (k + 1).min(n - 1), n),
-            };
-            let cells = Envelope {
-                drag_to_weight: around(env.drag_to_weight, i, n),
-                cable_length: around(env.cable_length, j, m),
-            };
+        let refine = |values: &[f64], pick: fn((f64, f64)) -> f64| {
             let f = |delta: f64, l: f64| pick(self.margins_at(mass, delta, l));
-            let small = GridSize {
-                drag_to_weight: 3,
-                cable_length: 3,
-            };
-            let found = envelope::minimize_refining(&cells, small, 1, &f);
-            points += found.evaluations;
-            found.point
+            envelope::minimize_from_grid(env, grid, values, envelope::REFINED_MINIMA, &f)
         };
+        let (decay, damping) = (refine(&decay, |m| m.0), refine(&damping, |m| m.1));
         let worst = Worst {
-            decay_rate: refine(decay, |m| m.0),
-            damping: refine(damping, |m| m.1),
-            points,
+            decay_rate: decay.point,
+            damping: damping.point,
+            points: (n * m) as u64 + decay.evaluations + damping.evaluations,
         };
         self.count(worst.points);
         worst
