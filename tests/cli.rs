@@ -655,8 +655,11 @@ fn modes_with_a_spin_axis_prints_the_roots_of_the_coupled_motion() {
 
 #[test]
 fn modes_refuses_an_axis_without_direction_and_names_the_flag() {
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 9] = [
         (&["--axis", "0,0,0"], "--axis"),
+        // Beyond ±90° as in the problem file's tilt ranges.
+        (&["--tilt-to-yaw", "91"], "--tilt-to-yaw"),
+        (&["--tilt-to-roll", "-90.5"], "--tilt-to-roll"),
         (&["--axis", "1,2"], "--axis"),
         (&["--axis", "1,nan,0"], "--axis"),
         (&["--tilt-to-yaw", "nan"], "--tilt-to-yaw"),

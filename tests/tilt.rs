@@ -530,6 +530,47 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
     assert_eq!(infeasible.status.code(), Some(1));
     let said = common::stderr(&infeasible) + &common::stdout(&infeasible);
     assert!(said.contains("coupled motion"), "{said}");
+    // A fixed axis is a limit too: the same wheel 10° off the pitch axis
+    // of the pitch variant, or off a fixed axis, breaks `wheel.axis`;
+    // about the fixed axis itself (either sign) it does not.
+    let fixed = dir.join("fixed.toml");
+    let text = std::fs::read_to_string(&pitch).unwrap();
+    std::fs::write(
+        &fixed,
+        text.replace("axis = \"pitch\"", "axis = [0.3, 0.9, 0.0]"),
+    )
+    .unwrap();
+    let design = ["--wheel-fraction", &w, "--radius", &r, "--spin", &s];
+    let limit_broken = |file: &std::path::Path, axis: &[&str]| {
+        let checked = common::run(
+            &[
+                &["check", file.to_str().unwrap()][..],
+                &design,
+                axis,
+                &["--json", "--out", out.to_str().unwrap()],
+            ]
+            .concat(),
+        );
+        let json: serde_json::Value = serde_json::from_slice(&checked.stdout).unwrap();
+        let limits = json["limits"].as_array().unwrap();
+        limits.iter().find(|l| l["key"] == "wheel.axis").map(|l| {
+            assert_eq!(checked.status.code(), Some(1));
+            l["value"].as_f64().unwrap()
+        })
+    };
+    let off_pitch = limit_broken(&pitch, &["--tilt-to-roll", "10"]).unwrap();
+    assert!((off_pitch - 10.0).abs() < 1e-9, "{off_pitch}");
+    assert_eq!(limit_broken(&pitch, &["--axis", "0,-1,0"]), None);
+    // Both axes lie in the roll–pitch plane: the angle between them is the
+    // difference of their tilts toward roll.
+    let expected = 25.0 - 0.3f64.atan2(0.9).to_degrees();
+    let off_fixed = limit_broken(&fixed, &["--tilt-to-roll", "25"]).unwrap();
+    assert!(
+        (off_fixed - expected).abs() < 1e-9,
+        "{off_fixed} vs {expected}"
+    );
+    assert_eq!(limit_broken(&fixed, &["--axis", "-0.3,-0.9,0"]), None);
+    assert_eq!(limit_broken(&fixed, &[]), None);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -15,7 +15,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use model::{ModelError, SpinAxis, Wheel};
-use optimizer::problem::Problem;
+use optimizer::problem::{MAX_TILT_DEGREES, Problem};
 use optimizer::shown::Shown;
 
 use crate::cli::{AxisArgs, Cli, Command, FlightArgs, WheelArgs};
@@ -296,6 +296,14 @@ pub(crate) fn spin_axis(args: &AxisArgs) -> Result<Option<SpinAxis>> {
         args.tilt_to_yaw.unwrap_or(0.0),
         args.tilt_to_roll.unwrap_or(0.0),
     );
+    for (flag, angle) in [("--tilt-to-yaw", a), ("--tilt-to-roll", b)] {
+        if angle.abs() > MAX_TILT_DEGREES {
+            bail!(
+                "{flag}: {angle} is out of range; expected degrees in [-{MAX_TILT_DEGREES}, \
+                 {MAX_TILT_DEGREES}] (a larger tilt reverses the axis, which changes nothing)"
+            );
+        }
+    }
     SpinAxis::tilt(a, b).map(Some).map_err(|e| match e {
         ModelError::TiltNotFinite { name, .. } => {
             anyhow::anyhow!("--{}: {e}", name.replace('_', "-"))

@@ -8,6 +8,11 @@ use model::{SpinAxis, Wheel};
 use crate::problem::{AxisBounds, Problem};
 use crate::solver::{CoupledReport, Info, ModeReport, mode_reports};
 
+/// How far, in degrees, a checked axis may lie from a fixed `wheel.axis`
+/// (or the pitch axis): room for an axis typed to six digits, far below
+/// any installation tolerance.
+pub const FIXED_AXIS_TOLERANCE_DEGREES: f64 = 0.01;
+
 /// A limit of the problem's `[wheel]` section that a design breaks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LimitViolation {
@@ -142,6 +147,26 @@ pub fn check_coupled_design(problem: &Problem, wheel: &Wheel, axis: &SpinAxis) -
             bound: fits,
             upper: true,
         });
+    }
+    let fixed = match problem.wheel.axis {
+        AxisBounds::Pitch => Some(SpinAxis::Pitch),
+        AxisBounds::Fixed(fixed) => Some(fixed),
+        AxisBounds::Tilt { .. } => None,
+    };
+    if let Some(fixed) = fixed {
+        // The sign of the axis changes nothing: the motion depends on `h`
+        // only through products of two of its components.
+        let (e, f) = (axis.unit_vector(), fixed.unit_vector());
+        let cosine: f64 = e.iter().zip(f).map(|(a, b)| a * b).sum();
+        let angle = cosine.abs().min(1.0).acos().to_degrees();
+        if angle > FIXED_AXIS_TOLERANCE_DEGREES {
+            limits.push(LimitViolation {
+                key: "wheel.axis",
+                value: angle,
+                bound: FIXED_AXIS_TOLERANCE_DEGREES,
+                upper: true,
+            });
+        }
     }
     if let AxisBounds::Tilt {
         tilt_to_yaw,

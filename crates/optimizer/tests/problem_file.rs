@@ -1012,3 +1012,31 @@ fn the_problem_records_the_sha256_of_its_text() {
     );
     assert_ne!(problem.sha256, parsed(&format!("# x\n{IMPERIAL}")).sha256);
 }
+
+const TILTED: &str = include_str!("../../../problems/container-tilted.toml");
+
+#[test]
+fn empty_coupled_requirements_list_only_the_kinds_coupled_allows() {
+    let text = edit(TILTED, "coupled = { decay_rate = 0.0002 }", "coupled = { }");
+    assert_field_error(
+        &text,
+        "stability.coupled",
+        "expected at least one of decay_rate, half_time, damping, found none",
+    );
+}
+
+#[test]
+fn a_mode_requirement_off_the_pitch_axis_is_named_even_without_coupled() {
+    for key in ["lateral", "longitudinal"] {
+        let text = edit(
+            TILTED,
+            "coupled = { decay_rate = 0.0002 }",
+            &format!("{key} = {{ hurwitz = 0.01 }}"),
+        );
+        assert_field_error(
+            &text,
+            &format!("stability.{key}"),
+            "applies only to a wheel about the pitch axis",
+        );
+    }
+}

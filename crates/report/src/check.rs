@@ -185,7 +185,7 @@ fn limit_unit(units: Units, key: &str) -> &'static str {
     match key {
         "wheel.radius" => units.length(),
         "wheel.max_tip_speed" => units.speed(),
-        "wheel.axis.tilt_to_yaw" | "wheel.axis.tilt_to_roll" => "°",
+        "wheel.axis" | "wheel.axis.tilt_to_yaw" | "wheel.axis.tilt_to_roll" => "°",
         _ => "",
     }
 }
@@ -195,6 +195,7 @@ fn limited_quantity(key: &str) -> &'static str {
     match key {
         "wheel.radius" => "radius",
         "wheel.max_tip_speed" => "tip speed ω1·r",
+        "wheel.axis" => "angle from the file's axis",
         "wheel.axis.tilt_to_yaw" => "tilt toward yaw",
         "wheel.axis.tilt_to_roll" => "tilt toward roll",
         _ => "wheel fraction W1/W",

@@ -203,13 +203,19 @@ pub(super) fn read_coupled(stability: &Section) -> Result<Option<ModeRequirement
         return Ok(None);
     };
     let path = field.path.clone();
+    let others: Vec<&str> = MARGIN_KINDS
+        .iter()
+        .copied()
+        .filter(|&k| k != "hurwitz")
+        .collect();
+    if matches!(&field.value, Value::Table(table) if table.is_empty()) {
+        return Err(field.error(format!(
+            "expected at least one of {}, found none",
+            others.join(", ")
+        )));
+    }
     let requirements = read_margin(field)?;
     if requirements.get(Kind::Hurwitz).is_some() {
-        let others: Vec<&str> = MARGIN_KINDS
-            .iter()
-            .copied()
-            .filter(|&k| k != "hurwitz")
-            .collect();
         return Err(field_error(
             format!("{path}.hurwitz"),
             format!(
@@ -232,19 +238,33 @@ pub(super) fn read_mode(
     axis: &AxisBounds,
     coupled: bool,
 ) -> Result<ModeRequirements, ProblemError> {
-    match stability.optional(key) {
-        Some(field) if !axis.is_pitch() => Err(field.error(
+    let refused = |field: Field| {
+        field.error(
             "applies only to a wheel about the pitch axis (wheel.axis = \"pitch\"): off it the \
              lateral and longitudinal motions are coupled; state the requirement in \
              stability.coupled = { decay_rate = …, half_time = …, damping = … }",
-        )),
+        )
+    };
+    match stability.optional(key) {
+        Some(field) if !axis.is_pitch() => Err(refused(field)),
         Some(field) => read_margin(field),
         None if coupled => Ok(ModeRequirements { list: Vec::new() }),
-        None if !axis.is_pitch() => Err(field_error(
-            format!("{}.coupled", stability.path),
-            "missing; a wheel off the pitch axis needs requirements on the coupled motion, \
-             e.g. coupled = { decay_rate = 0.0002 }",
-        )),
+        None if !axis.is_pitch() => {
+            // The other mode's requirement, if stated, is the mistake to name.
+            let other = if key == "lateral" {
+                "longitudinal"
+            } else {
+                "lateral"
+            };
+            if let Some(field) = stability.optional(other) {
+                return Err(refused(field));
+            }
+            Err(field_error(
+                format!("{}.coupled", stability.path),
+                "missing; a wheel off the pitch axis needs requirements on the coupled motion, \
+                 e.g. coupled = { decay_rate = 0.0002 }",
+            ))
+        }
         None => Err(field_error(child_path(&stability.path, key), "missing")),
     }
 }
