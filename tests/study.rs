@@ -467,3 +467,21 @@ fn a_shard_checks_its_own_cases_and_only_the_one_holding_a_bad_case_is_refused()
         stderr(&merged)
     );
 }
+
+#[test]
+fn the_shipped_study_files_are_valid_with_the_case_counts_they_state() {
+    for (file, cases) in [
+        ("studies/container-fleet.toml", 84),
+        ("benches/studies/around-example.toml", 200),
+        ("benches/studies/latin-4000.toml", 4000),
+    ] {
+        let study =
+            study::Study::from_file(&root().join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!(study.cases.count(), cases, "{file}");
+        for case in 0..cases {
+            if let Err(error) = study.problem(case) {
+                panic!("{file}, case {case}: {error}");
+            }
+        }
+    }
+}
