@@ -375,6 +375,48 @@ fn merge_refuses_foreign_missing_and_duplicated_shards() {
         tampered.join("shard-1-of-3.json"),
     )
     .unwrap();
+    // The same shortened CSV under a manifest of before CSV hashes were
+    // recorded: the row count still gives it away.
+    let unhashed = dir.join("unhashed");
+    std::fs::create_dir_all(&unhashed).unwrap();
+    std::fs::copy(
+        tampered.join("shard-1-of-3.csv"),
+        unhashed.join("shard-1-of-3.csv"),
+    )
+    .unwrap();
+    let mut manifest: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("s1"), "shard-1-of-3.json")).unwrap();
+    assert!(manifest["csv_sha256"].is_string());
+    manifest.as_object_mut().unwrap().remove("csv_sha256");
+    std::fs::write(
+        unhashed.join("shard-1-of-3.json"),
+        serde_json::to_vec(&manifest).unwrap(),
+    )
+    .unwrap();
+    // One digit of one result changed, every row kept.
+    let edited = dir.join("edited");
+    std::fs::create_dir_all(&edited).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    let last = rows.len() - 1;
+    let digit = rows[last].rfind(|c: char| c.is_ascii_digit()).unwrap();
+    let mut changed = rows[last].to_owned();
+    let other_digit = if &changed[digit..=digit] == "1" {
+        "2"
+    } else {
+        "1"
+    };
+    changed.replace_range(digit..=digit, other_digit);
+    let text: String = rows[..last]
+        .iter()
+        .chain([&changed.as_str()])
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(edited.join("shard-1-of-3.csv"), text).unwrap();
+    std::fs::copy(
+        dir.join("s1").join("shard-1-of-3.json"),
+        edited.join("shard-1-of-3.json"),
+    )
+    .unwrap();
 
     let s = |name: &str| path(&dir, name);
     for (dirs, expected) in [
@@ -389,6 +431,14 @@ fn merge_refuses_foreign_missing_and_duplicated_shards() {
         ),
         (
             vec![s("s0"), s("tampered"), s("s2")],
+            "has changed since its run wrote it",
+        ),
+        (
+            vec![s("s0"), s("edited"), s("s2")],
+            "has changed since its run wrote it",
+        ),
+        (
+            vec![s("s0"), s("unhashed"), s("s2")],
             "holds 2 rows, its manifest",
         ),
         (vec![s("s0"), s("s1"), s("s2"), s("nothing")], "nothing"),

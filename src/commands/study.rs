@@ -64,7 +64,7 @@ pub fn run(args: StudyArgs) -> Result<Outcome> {
     let header = report::study::study_csv_header(&study.columns(), &study.weights);
     let csv = report::study::study_csv(&header, rows.values().map(String::as_str));
     let run = RunId::new();
-    let manifest = Manifest::new(&study, shard, run.as_str());
+    let manifest = Manifest::new(&study, shard, run.as_str(), &csv);
     let stem = shard.stem();
     let mut files = vec![
         (format!("{stem}.csv"), csv),

@@ -2,6 +2,7 @@
 //! merge can check that its shards belong together.
 
 use model::Units;
+use optimizer::problem::sha256_hex;
 use serde::{Deserialize, Serialize};
 
 use crate::{Shard, Study};
@@ -30,6 +31,11 @@ pub struct Manifest {
     pub rows: u64,
     /// The CSV's file name, beside the manifest.
     pub csv: String,
+    /// SHA-256 of the CSV's bytes as the run wrote them, so that a merge
+    /// can tell a CSV edited since; absent from manifests written before
+    /// it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub csv_sha256: Option<String>,
 }
 
 /// A shard as the manifest writes it.
@@ -42,8 +48,9 @@ pub struct ShardRecord {
 }
 
 impl Manifest {
-    /// The manifest of `study`'s `shard`, written by the run `run_id`.
-    pub fn new(study: &Study, shard: Shard, run_id: &str) -> Manifest {
+    /// The manifest of `study`'s `shard`, written by the run `run_id`,
+    /// for the CSV `csv`.
+    pub fn new(study: &Study, shard: Shard, run_id: &str, csv: &[u8]) -> Manifest {
         Manifest {
             run_id: run_id.to_owned(),
             tool_version: env!("CARGO_PKG_VERSION").to_owned(),
@@ -58,6 +65,7 @@ impl Manifest {
             units: study.units(),
             rows: shard.len(study.cases.count()),
             csv: format!("{}.csv", shard.stem()),
+            csv_sha256: Some(sha256_hex(csv)),
         }
     }
 

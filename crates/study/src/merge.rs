@@ -1,11 +1,14 @@
 //! Joining shards: every `shard-K-of-N.json` in the folders given, each
 //! with its CSV, checked to be shards of one study (the same hash, the
-//! same N and case count, the same header), every shard once, every case
+//! same N and case count, the same header), each CSV as its run wrote it
+//! (the SHA-256 its manifest records), every shard once, every case
 //! once and in its own shard; the result is the header and every row
 //! sorted by case, which is byte for byte the CSV of the study run whole.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+use optimizer::problem::sha256_hex;
 
 use crate::{Manifest, Shard, StudyError};
 
@@ -94,6 +97,23 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged, StudyError> {
         )));
     }
 
+    for shard in by_index.values() {
+        let Some(expected) = &shard.manifest.csv_sha256 else {
+            continue;
+        };
+        let found = sha256_hex(shard.text.as_bytes());
+        if &found != expected {
+            return Err(StudyError::Foreign {
+                path: shard.csv.clone(),
+                why: format!(
+                    "has changed since its run wrote it: its SHA-256 is {}…, {} says {}…",
+                    &found[..16],
+                    shard.json.display(),
+                    &expected[..expected.len().min(16)]
+                ),
+            });
+        }
+    }
     let header = first.text.lines().next().unwrap_or_default();
     let mut rows: BTreeMap<u64, &str> = BTreeMap::new();
     for shard in by_index.values() {
@@ -157,6 +177,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged, StudyError> {
             shard: crate::manifest::ShardRecord { index: 0, count: 1 },
             rows: first.manifest.cases,
             csv: "study.csv".to_owned(),
+            csv_sha256: Some(sha256_hex(&csv)),
             ..first.manifest.clone()
         },
         csv,
