@@ -10,12 +10,13 @@
 //! **Off it** the requirement is *sampled*: met at every point of a grid
 //! three times denser along each axis than the sizing's, the lowest local
 //! minima of each margin refined locally (the lowest grid point alone
-//! missed a valley at an interior D/W on the longest cable). No proof is attempted there: the
-//! degree-8 polynomial's Hurwitz minors are some `10⁻²⁴` of their terms
-//! (see [`stability::affine_family`]), and its roots cannot be enclosed one
-//! by one over boxes of any affordable size, because the longitudinal and
-//! lateral pendulum modes (both near `√(g/l)`) stay within `10⁻³`–`10⁻²`
-//! of each other over the whole envelope, and meet at isolated points.
+//! missed a valley at an interior D/W on the longest cable). No proof is
+//! attempted there: the degree-8 polynomial's Hurwitz minors are some
+//! `10⁻²⁴` of their terms (see [`stability::affine_family`]), and its
+//! roots cannot be enclosed one by one over boxes of any affordable size,
+//! because the longitudinal and lateral pendulum modes (both near
+//! `√(g/l)`) stay within `10⁻³`–`10⁻²` of each other over the whole
+//! envelope, and meet at isolated points.
 
 use model::coupled::{CoupledMass, SpinAxis, coupled_polynomial};
 use model::{FlightCondition, Mode, Wheel};

@@ -58,6 +58,10 @@ use sizing::{CoupledSizing, Design};
 /// point the sizing had missed.
 const LIGHTEST_ROUNDS: usize = 8;
 
+/// Rounds of solving again the designs whose certificates failed, each
+/// with the points the last round's certificates found failing learned.
+const REPAIR_ROUNDS: usize = 3;
+
 /// Spins at which the diagnosis of an infeasible problem tries the
 /// heaviest wheel, evenly in `x = (ω1/ω_tip)²`.
 const DIAGNOSIS_SPINS: usize = 16;
@@ -184,13 +188,32 @@ pub(crate) fn solve(
     }
     // Every point a certificate found failing is learned before any design
     // is solved again (neighbouring weights tend to fail near each other),
-    // so the repairs are independent and run in parallel.
-    points.par_extend(failed.par_iter().filter_map(|&(index, d)| {
-        let mut learned = set.clone();
-        let repaired = sizing.design_at(&mut learned, d.fraction, Some(d.coords))?;
-        let point = sizing.front_point(&repaired).ok()?;
-        Some((index, point))
-    }));
+    // so the repairs of a round are independent and run in parallel; one
+    // whose certificate fails again is tried in the next round.
+    for _ in 0..REPAIR_ROUNDS {
+        if failed.is_empty() {
+            break;
+        }
+        let repaired: Vec<(usize, Design, certify::Certified)> = failed
+            .par_iter()
+            .filter_map(|&(index, d)| {
+                let mut learned = set.clone();
+                let repaired = sizing.design_at(&mut learned, d.fraction, Some(d.coords))?;
+                Some((index, repaired, sizing.front_point(&repaired)))
+            })
+            .collect();
+        failed.clear();
+        for (index, repaired, result) in repaired {
+            match result {
+                Ok(point) => points.push((index, point)),
+                Err(Some((delta, l))) => {
+                    sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l));
+                    failed.push((index, repaired));
+                }
+                Err(None) => {}
+            }
+        }
+    }
     points.sort_by_key(|&(index, _)| index);
     // A repaired point that needs more energy than a heavier one is
     // dominated after all.
