@@ -15,6 +15,18 @@ pub enum StabilityError {
         /// The offending value.
         value: f64,
     },
+    /// Some `ak/a0` is beyond the largest double, so the companion matrix
+    /// cannot be formed (the roots themselves may still be representable).
+    #[error(
+        "the coefficients of this degree-{degree} polynomial span more than floating point \
+         can hold (a{index}/a0 overflows)"
+    )]
+    CoefficientRatioOverflow {
+        /// Degree of the polynomial.
+        degree: usize,
+        /// Position `i` of the `ai` that overflows, highest power first.
+        index: usize,
+    },
     /// The QR iteration for the companion matrix's eigenvalues stalled.
     #[error("the eigenvalue iteration did not converge for a degree-{degree} polynomial")]
     NoConvergence {

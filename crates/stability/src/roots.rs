@@ -78,6 +78,12 @@ pub fn try_roots(a: &[f64]) -> Result<Vec<Root>, StabilityError> {
     // λ = 0 roots are split off so that they stay exactly zero. `a0 ≠ 0`
     // has been checked, so a nonzero coefficient exists.
     let nonzero_len = a.iter().rposition(|&c| c != 0.0).map_or(1, |last| last + 1);
+    if let Some(index) = (1..nonzero_len).find(|&k| !(a[k] / a[0]).is_finite()) {
+        return Err(StabilityError::CoefficientRatioOverflow {
+            degree: a.len() - 1,
+            index,
+        });
+    }
     let reduced = Poly::new(a[..nonzero_len].to_vec());
     // Quartics, by far the commonest here, first by Ferrari's method: some
     // twenty times faster than the eigenvalues, and checked.
@@ -298,6 +304,10 @@ fn eigenvalues(p: &Poly) -> Option<Vec<Complex<f64>>> {
 fn companion_eigenvalues(a: &[f64]) -> Option<Vec<Complex<f64>>> {
     let n = a.len() - 1;
     let mut companion = companion_matrix(a);
+    // −a_k/a0 beyond the largest double: no eigenvalue solver can start.
+    if !companion.entries.iter().all(|v| v.is_finite()) {
+        return None;
+    }
     balance(&mut companion);
     // A diagonal similarity keeps the companion matrix upper Hessenberg.
     let eigenvalues = hessenberg_eigenvalues(companion)?;
@@ -314,6 +324,44 @@ const SWEEPS_PER_EIGENVALUE: usize = 30;
 /// Sweeps without a deflation after which an exceptional shift is made.
 const EXCEPTIONAL_EVERY: usize = 10;
 
+/// Whether the subdiagonal entry `h[k][k−1]` of the active block ending at
+/// row `last` (of an `n × n` row-major Hessenberg `h`) may be set to zero:
+/// LAPACK's test (`dlahqr`), small against its diagonal neighbours (or,
+/// where both are zero, as in a fresh companion matrix, its subdiagonal
+/// neighbours; never against a norm of the whole matrix, which would split
+/// off zero eigenvalues that are not), then the conservative criterion of
+/// Ahues and Tisseur, which deflates only where the change to the
+/// eigenvalues is within rounding.
+fn negligible_subdiagonal(h: &[f64], n: usize, k: usize, last: usize) -> bool {
+    let at = |i: usize, j: usize| h[i * n + j];
+    let sub = at(k, k - 1).abs();
+    if sub <= f64::MIN_POSITIVE * (n as f64 / f64::EPSILON) {
+        return true;
+    }
+    let mut neighbours = at(k - 1, k - 1).abs() + at(k, k).abs();
+    if neighbours == 0.0 {
+        if k >= 2 {
+            neighbours += at(k - 1, k - 2).abs();
+        }
+        if k < last {
+            neighbours += at(k + 1, k).abs();
+        }
+    }
+    if sub > f64::EPSILON * neighbours {
+        return false;
+    }
+    let above = at(k - 1, k).abs();
+    let (ab, ba) = (sub.max(above), sub.min(above));
+    let difference = (at(k - 1, k - 1) - at(k, k)).abs();
+    let (aa, bb) = (
+        at(k, k).abs().max(difference),
+        at(k, k).abs().min(difference),
+    );
+    let s = aa + ab;
+    ba * (ab / s)
+        <= (f64::MIN_POSITIVE * (n as f64 / f64::EPSILON)).max(f64::EPSILON * (bb * (aa / s)))
+}
+
 /// The eigenvalues of an upper Hessenberg matrix by Francis's implicitly
 /// shifted double QR iteration (Golub and Van Loan, *Matrix Computations*,
 /// §7.5), without accumulating the orthogonal factor: a companion matrix is
@@ -327,11 +375,6 @@ fn hessenberg_eigenvalues(m: Square) -> Option<Vec<Complex<f64>>> {
     let mut h = m.entries;
     let at = |i: usize, j: usize| i * n + j;
     let mut eigenvalues = Vec::with_capacity(n);
-    // The norm of the Hessenberg part, the scale for a zero diagonal.
-    let norm: f64 = (0..n)
-        .flat_map(|i| (i.saturating_sub(1)..n).map(move |j| (i, j)))
-        .map(|(i, j)| h[at(i, j)].abs())
-        .sum();
     // Exceptional shifts are applied to the matrix and added back here.
     let mut shift_total = 0.0;
     // The active block is rows and columns `low..=high`; eigenvalues are
@@ -345,11 +388,7 @@ fn hessenberg_eigenvalues(m: Square) -> Option<Vec<Complex<f64>>> {
             // The block's top: the lowest negligible subdiagonal entry.
             let mut low = last;
             while low > 0 {
-                let mut scale = h[at(low - 1, low - 1)].abs() + h[at(low, low)].abs();
-                if scale == 0.0 {
-                    scale = norm;
-                }
-                if h[at(low, low - 1)].abs() <= f64::EPSILON * scale {
+                if negligible_subdiagonal(&h, n, low, last) {
                     h[at(low, low - 1)] = 0.0;
                     break;
                 }
@@ -367,14 +406,22 @@ fn hessenberg_eigenvalues(m: Square) -> Option<Vec<Complex<f64>>> {
             if low == last - 1 {
                 // A 2 × 2 block: two real eigenvalues or a conjugate pair,
                 // from its characteristic quadratic without cancellation.
+                // Scaled, so that neither p² nor the product w overflows.
+                let (b, c) = (h[at(last - 1, last)], h[at(last, last - 1)]);
                 let p = 0.5 * (y - x);
-                let q = p * p + w;
-                let z = q.abs().sqrt();
+                let scale = p.abs().max(b.abs().sqrt() * c.abs().sqrt());
                 let base = x + shift_total;
+                if scale == 0.0 {
+                    eigenvalues.extend([Complex::new(base, 0.0); 2]);
+                    high -= 2;
+                    break;
+                }
+                let q = (p / scale).powi(2) + (b / scale) * (c / scale);
+                let z = q.abs().sqrt() * scale;
                 if q >= 0.0 {
                     let z = p + z.copysign(p);
                     let first = base + z;
-                    let second = if z != 0.0 { base - w / z } else { first };
+                    let second = if z != 0.0 { base - (b / z) * c } else { first };
                     eigenvalues.push(Complex::new(first, 0.0));
                     eigenvalues.push(Complex::new(second, 0.0));
                 } else {
@@ -411,9 +458,15 @@ fn hessenberg_eigenvalues(m: Square) -> Option<Vec<Complex<f64>>> {
             loop {
                 let z = h[at(start, start)];
                 let (rr, ss) = (x - z, y - z);
-                p = (rr * ss - w) / h[at(start + 1, start)] + h[at(start, start + 1)];
-                q = h[at(start + 1, start + 1)] - z - rr - ss;
-                r = h[at(start + 2, start + 1)];
+                // (p, q, r) ∝ the column, scaled (as LAPACK's dlahqr does)
+                // so that (z − x)(z − y) cannot overflow where the matrix
+                // holds entries of some 1e160.
+                let below = h[at(start + 1, start)];
+                let column_scale = rr.abs() + ss.abs() + below.abs();
+                let below = below / column_scale;
+                p = below * h[at(start, start + 1)] + rr * (ss / column_scale) - w / column_scale;
+                q = below * (h[at(start + 1, start + 1)] - z - rr - ss);
+                r = below * h[at(start + 2, start + 1)];
                 let size = p.abs() + q.abs() + r.abs();
                 p /= size;
                 q /= size;
@@ -558,7 +611,8 @@ fn balance(m: &mut Square) {
                 column += m.get(k, i).abs();
                 row += m.get(i, k).abs();
             }
-            if column == 0.0 || row == 0.0 {
+            // A sum that overflows has no power of 2 to balance it.
+            if column == 0.0 || row == 0.0 || !(column + row).is_finite() {
                 continue;
             }
             // Find the power of 2, f, that makes column·f and row/f closest;
@@ -798,6 +852,108 @@ mod tests {
                     "{z}: ours {ours:?}, theirs {theirs:?}"
                 );
             }
+        }
+    }
+
+    /// Each of `truth` has a found root within `tolerance` of its modulus,
+    /// and there are as many found as true.
+    fn assert_found(found: &[Complex<f64>], truth: &[Complex<f64>], tolerance: f64) {
+        assert_eq!(found.len(), truth.len(), "{found:?}");
+        for t in truth {
+            let nearest = found
+                .iter()
+                .map(|z| (z - t).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest <= tolerance * t.norm(), "{t}: {found:?}");
+        }
+    }
+
+    #[test]
+    fn a_fresh_companion_matrix_splits_off_no_false_zero_roots() {
+        // Its diagonal is zero below the first row: a deflation test
+        // against the whole matrix's norm took the subdiagonal ones for
+        // negligible and returned exact zeros (found by review).
+        let found = values(&[1.0, 1e16, 1.0, 1.0]);
+        assert!(found.iter().all(|z| z.norm() > 0.0), "{found:?}");
+        assert_found(
+            &found,
+            &[c(-5e-17, 1e-8), c(-5e-17, -1e-8), c(-1e16, 0.0)],
+            1e-6,
+        );
+        // A lightly damped octic whose λ⁸ term nearly vanishes: every mode
+        // is kept, and the far root found.
+        let modes = [
+            c(-2e-4, 0.9),
+            c(-2e-4, -0.9),
+            c(-1e-3, 0.4),
+            c(-1e-3, -0.4),
+            c(-0.05, 1.7),
+            c(-0.05, -1.7),
+            c(-0.3, 0.0),
+        ];
+        let mut a = vec![1e-16];
+        a.extend(Poly::from_roots(&modes).coeffs);
+        let found = values(&a);
+        let mut truth = modes.to_vec();
+        truth.push(c(-1e16, 0.0));
+        assert_found(&found, &truth, 1e-9);
+        // A quartic that Ferrari's method declines.
+        let a = [
+            -2.935612935492806e-10,
+            -506609936585.4261,
+            -174.29788060269308,
+            -0.04356362091514808,
+            -121.57639418840951,
+        ];
+        let found = values(&a);
+        assert!(found.iter().all(|z| z.norm() > 1e-4), "{found:?}");
+        let p = Poly::new(a.to_vec());
+        for z in found.iter().filter(|z| z.norm() < 1.0) {
+            // Backward error: the residual against the terms' size.
+            let size: f64 = a
+                .iter()
+                .enumerate()
+                .map(|(k, ak)| ak.abs() * z.norm().powi(4 - k as i32))
+                .sum();
+            assert!(p.eval_complex(*z).norm() <= 1e-12 * size, "{z}: {found:?}");
+        }
+    }
+
+    #[test]
+    fn coefficients_that_span_beyond_floating_point_keep_their_roots_or_are_refused() {
+        // The 2 × 2 formula and the first column of a sweep are scaled, so
+        // that 1e200² does not overflow into a false root.
+        assert_found(
+            &values(&[1.0, 1e200, 1e200]),
+            &[c(-1.0, 0.0), c(-1e200, 0.0)],
+            1e-12,
+        );
+        assert_found(
+            &values(&[1.0, 1e155, 1.0]),
+            &[c(-1e-155, 0.0), c(-1e155, 0.0)],
+            1e-12,
+        );
+        assert_found(
+            &values(&[1.0, 1e160, 1.0, 1.0]),
+            &[c(-5e-161, 1e-80), c(-5e-161, -1e-80), c(-1e160, 0.0)],
+            1e-9,
+        );
+        // A ratio ak/a0 beyond the largest double: an error at once (the
+        // balancing looped for ever on the infinite entries).
+        for a in [
+            vec![1e-300, 0.0, 1e300],
+            vec![1e-200, 1.0, 1e200],
+            vec![1e-300, 0.0, 0.0, 0.0, 1e300],
+            vec![1e-310, 1.0, 1.0],
+            vec![1e-200, 1e200, 1e200, 1e200, 1e200, 1e200],
+        ] {
+            assert!(
+                matches!(
+                    try_roots(&a),
+                    Err(StabilityError::CoefficientRatioOverflow { .. })
+                ),
+                "{a:?}"
+            );
         }
     }
 
