@@ -189,6 +189,36 @@ fn a_tilted_front_under_damping_and_half_time_meets_both_on_a_dense_grid() {
     verify_front(&problem);
 }
 
+/// One-sided tilt ranges, another envelope and a small decay rate: the
+/// lightest design sits at the tip speed, where the decay rate at a corner
+/// moves fast with the spin, and a crossing of the spin set 6e-9 off in
+/// `x = (ω1/ω_tip)²` put it below the requirement at a point the search
+/// already knew. The problem was called infeasible, though a stricter
+/// requirement was not (found by review).
+#[test]
+fn a_steep_crossing_at_the_tip_speed_does_not_make_a_feasible_problem_infeasible() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let replace = |text: String, prefix: &str, with: &str| {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap()
+            .to_owned();
+        text.replace(&line, with)
+    };
+    let text = replace(
+        text,
+        "axis = ",
+        "axis = { tilt_to_yaw = [0.0, 15.0], tilt_to_roll = [5.0, 25.0] }",
+    );
+    let text = replace(text, "drag_to_weight = ", "drag_to_weight = [0.04, 0.12]");
+    let text = replace(text, "cable_length = ", "cable_length = [40.0, 120.0]");
+    let text = replace(text, "coupled = ", "coupled = { decay_rate = 0.000034657 }");
+    let mut problem = Problem::from_toml_str(&text).unwrap();
+    problem.front.points = 6;
+    verify_front(&problem);
+}
+
 /// front.csv carries each point's axis, tilt angles and coupled worst
 /// cases as front.json does, and the method of each coupled requirement
 /// (empty for a kind not required).

@@ -209,10 +209,58 @@ impl Family {
         };
         push(Complex::new(z0, 0.0), 1);
         for t in self.edge_parameters(z0, d) {
-            push(Complex::new(z0, 0.0) + d * t, 2);
+            push(
+                Complex::new(z0, 0.0) + d * self.refined_edge_parameter(z0, d, t),
+                2,
+            );
         }
         out.sort_by(|a, b| a.0.total_cmp(&b.0));
         out
+    }
+
+    /// `t` sharpened by Newton's method on `p0(z) + x·p1(z) = 0` itself,
+    /// `z = z0 + t·d`, in the two real unknowns `t` and `x`: the roots of
+    /// the crossing polynomial of [`Family::edge_parameters`] carry the
+    /// rounding of its coefficients, sums of products that cancel, and
+    /// where a root's real part moves fast with `x` that error is many
+    /// times the design margin (a crossing some 6e-9 off in `x` put a
+    /// tilted design below its decay rate). Steps are kept only while they
+    /// reduce `|p0 + x·p1|`.
+    fn refined_edge_parameter(&self, z0: f64, d: Complex<f64>, t: f64) -> f64 {
+        const STEPS: usize = 2;
+        let at = |t: f64| Complex::new(z0, 0.0) + d * t;
+        let x_of = |z: Complex<f64>| -(self.p0.eval_complex(z) / self.p1.eval_complex(z)).re;
+        let residual = |t: f64, x: f64| {
+            let z = at(t);
+            (self.p0.eval_complex(z) + self.p1.eval_complex(z) * x).norm()
+        };
+        let (mut t, mut x) = (t, x_of(at(t)));
+        let mut r = residual(t, x);
+        for _ in 0..STEPS {
+            if r == 0.0 || !r.is_finite() {
+                break;
+            }
+            let z = at(t);
+            let value = self.p0.eval_complex(z) + self.p1.eval_complex(z) * x;
+            let along_x = self.p1.eval_complex(z);
+            let along_t = (self.slope0.eval_complex(z) + self.slope1.eval_complex(z) * x) * d;
+            // [Re ∂x, Re ∂t; Im ∂x, Im ∂t] (dx, dt) = −(Re F, Im F).
+            let det = along_x.re * along_t.im - along_t.re * along_x.im;
+            if det == 0.0 || !det.is_finite() {
+                break;
+            }
+            let dx = (-value.re * along_t.im + value.im * along_t.re) / det;
+            let dt = (-along_x.re * value.im + along_x.im * value.re) / det;
+            let (t_next, x_next) = (t + dt, x + dx);
+            let r_next = residual(t_next, x_next);
+            // A NaN residual is no improvement either.
+            let improved = r_next.partial_cmp(&r) == Some(std::cmp::Ordering::Less);
+            if !improved || t_next <= 0.0 {
+                break;
+            }
+            (t, x, r) = (t_next, x_next, r_next);
+        }
+        t
     }
 
     /// The `t > 0` at which `x = −p0(z(t))/p1(z(t))` is real.
