@@ -229,6 +229,11 @@ fn every_reported_design_meets_every_constraint() {
     let mut csv = csv::Reader::from_path(dir.join("front.csv")).unwrap();
     let header = csv.headers().unwrap().clone();
     let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    // The drive's columns follow `units`, where they have always been; the
+    // spin axis's, added later, come after them.
+    assert_eq!(column("rim_weight"), column("units") + 1);
+    assert!(column("axis_x") > column("thickness"));
+    assert_eq!(column("run_id"), header.len() - 1);
     for (row, point) in csv.records().zip(doc["points"].as_array().unwrap()) {
         let row = row.unwrap();
         let at = |name: &str| row[column(name)].parse::<f64>().unwrap();
@@ -239,6 +244,13 @@ fn every_reported_design_meets_every_constraint() {
         assert_eq!(at("spin_up_time"), number(point, "spin_up_time"));
         assert_eq!(at("wheel_weight"), number(point, "wheel_weight"));
         assert_eq!(Some(&row[column("run_id")]), doc["run_id"].as_str());
+        let active: Vec<&str> = point["active"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap())
+            .collect();
+        assert_eq!(&row[column("active")], active.join(";"));
     }
 }
 

@@ -26,7 +26,7 @@ use serde_json::{Value, json};
 
 use crate::ReportError;
 use crate::diagnosis::diagnosis_message;
-use crate::front::{front_csv_of_run, front_json_of_run};
+use crate::front::{front_csv_header, front_csv_of_run, front_json_of_run};
 use crate::plot::{
     CAPTION_SIZE, FIGURE_SIZE, FONT, LABEL_SIZE, draw_message, front_svg_of_run, log_axis, padded,
 };
@@ -313,8 +313,9 @@ pub fn drive_json(problem: &Problem, solution: &DriveSolution, run_id: &RunId) -
     json
 }
 
-/// `front.csv` of a drive sizing, of the run `run_id`: the rim's columns,
-/// then [`DRIVE_CSV_COLUMNS`], then `run_id` last as in every front.
+/// `front.csv` of a drive sizing, of the run `run_id`: the rim's columns
+/// to `units`, then [`DRIVE_CSV_COLUMNS`], then the rim's spin axis and
+/// coupled columns, `run_id` last as in every front.
 pub fn drive_csv(problem: &Problem, solution: &DriveSolution, run_id: &RunId) -> Vec<u8> {
     let rim = front_csv_of_run(problem, &rim_solution(solution), run_id);
     let mut reader = csv::ReaderBuilder::new()
@@ -327,12 +328,30 @@ pub fn drive_csv(problem: &Problem, solution: &DriveSolution, run_id: &RunId) ->
             .iter()
             .map(|p| drive_values(&p.design).map(|x| x.to_string()).to_vec()),
     );
+    // `active` names the drive's limits, as front.json's does, not only
+    // the rim's.
+    let active_column = front_csv_header()
+        .split(',')
+        .position(|column| column == "active")
+        .expect("front.csv has an active column");
+    let mut active = std::iter::once(None).chain(solution.points.iter().map(|p| {
+        let names: Vec<&str> = p.active.iter().map(|limit| limit.name()).collect();
+        Some(names.join(";"))
+    }));
+    // The drive's columns keep the place they had before the spin axis's
+    // were added: right after `units`.
+    let at = front_csv_header()
+        .split(',')
+        .position(|column| column == "units")
+        .expect("front.csv has a units column")
+        + 1;
     for (record, extra) in reader.records().zip(extra) {
         let record = record.expect("front_csv writes valid CSV");
         let mut fields: Vec<String> = record.iter().map(str::to_owned).collect();
-        let last = fields.pop().unwrap_or_default();
-        fields.extend(extra);
-        fields.push(last);
+        if let Some(Some(names)) = active.next() {
+            fields[active_column] = names;
+        }
+        fields.splice(at..at, extra);
         writer
             .write_record(&fields)
             .expect("writing CSV into memory cannot fail");
@@ -626,17 +645,21 @@ mod tests {
     }
 
     #[test]
-    fn csv_appends_the_drive_columns_to_every_row() {
+    fn csv_puts_the_drive_columns_after_units_in_every_row() {
         let problem = problem();
         let solution = optimal(&problem);
         let csv = String::from_utf8(drive_csv(&problem, &solution, &RunId::new())).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3);
         assert!(lines[0].starts_with("wheel_weight,"));
-        assert!(lines[0].ends_with(&format!("{},run_id", DRIVE_CSV_COLUMNS.join(","))));
+        assert!(lines[0].contains(&format!(",units,{},axis_x,", DRIVE_CSV_COLUMNS.join(","))));
+        assert!(lines[0].ends_with(",run_id"));
         // The rim's columns may hold empty cells; the drive's are numbers.
+        let header: Vec<&str> = lines[0].split(',').collect();
+        let first = header.iter().position(|h| *h == "rim_weight").unwrap();
         let fields: Vec<&str> = lines[2].split(',').collect();
-        let drive: Vec<f64> = fields[fields.len() - 1 - DRIVE_CSV_COLUMNS.len()..fields.len() - 1]
+        assert_eq!(fields.len(), header.len());
+        let drive: Vec<f64> = fields[first..first + DRIVE_CSV_COLUMNS.len()]
             .iter()
             .map(|f| f.parse().unwrap())
             .collect();
