@@ -494,6 +494,33 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
     ]);
     assert_eq!(beyond.status.code(), Some(1));
     assert!(common::stdout(&beyond).contains("limit wheel.axis.tilt_to_roll"));
+    // The point's own axis reversed is the same motion, within the ranges.
+    let reversed: Vec<String> = p["axis"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| (-c.as_f64().unwrap()).to_string())
+        .collect();
+    let flipped = common::run(&[
+        "check",
+        TILTED,
+        "--wheel-fraction",
+        &w,
+        "--radius",
+        &r,
+        "--spin",
+        &s,
+        "--axis",
+        &reversed.join(","),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        flipped.status.code(),
+        Some(0),
+        "{}",
+        common::stdout(&flipped)
+    );
     // Tilt ranges do not say which axis to check; nothing is written.
     let bare = dir.join("bare");
     let unsaid = common::run(&[

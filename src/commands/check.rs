@@ -42,8 +42,9 @@ pub fn run(args: CheckArgs) -> Result<Outcome> {
     } else {
         if flagged.is_some() {
             bail!(
-                "--axis, --tilt-to-yaw, --tilt-to-roll: only for a problem with wheel.axis or \
-                 stability.coupled; `modes --axis` gives any wheel's coupled roots"
+                "--axis, --tilt-to-yaw, --tilt-to-roll: only for a problem with wheel.axis off \
+                 the pitch axis or stability.coupled; `modes --axis` gives any wheel's coupled \
+                 roots"
             );
         }
         check_design(&problem, &wheel)

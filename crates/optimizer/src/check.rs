@@ -173,20 +173,32 @@ pub fn check_coupled_design(problem: &Problem, wheel: &Wheel, axis: &SpinAxis) -
         tilt_to_roll,
     } = problem.wheel.axis
     {
-        let (a, b) = axis.tilt_angles();
-        for (key, angle, range) in [
-            ("wheel.axis.tilt_to_yaw", a, tilt_to_yaw),
-            ("wheel.axis.tilt_to_roll", b, tilt_to_roll),
-        ] {
-            if angle < range.lo || angle > range.hi {
-                let upper = angle > range.hi;
-                limits.push(LimitViolation {
-                    key,
-                    value: angle,
-                    bound: if upper { range.hi } else { range.lo },
-                    upper,
-                });
+        let broken = |(a, b): (f64, f64)| {
+            let mut broken = Vec::new();
+            for (key, angle, range) in [
+                ("wheel.axis.tilt_to_yaw", a, tilt_to_yaw),
+                ("wheel.axis.tilt_to_roll", b, tilt_to_roll),
+            ] {
+                if angle < range.lo || angle > range.hi {
+                    let upper = angle > range.hi;
+                    broken.push(LimitViolation {
+                        key,
+                        value: angle,
+                        bound: if upper { range.hi } else { range.lo },
+                        upper,
+                    });
+                }
             }
+            broken
+        };
+        // The axis reversed is the same motion: it is within the ranges if
+        // either sign is, and the sign breaking fewer limits is reported.
+        let as_given = broken(axis.tilt_angles());
+        let reversed = SpinAxis::vector(axis.unit_vector().map(|c| -c))
+            .map(|reversed| broken(reversed.tilt_angles()));
+        match reversed {
+            Ok(reversed) if reversed.len() < as_given.len() => limits.extend(reversed),
+            _ => limits.extend(as_given),
         }
     }
     CheckReport {

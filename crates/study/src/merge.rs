@@ -102,7 +102,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged, StudyError> {
             continue;
         };
         let found = sha256_hex(shard.text.as_bytes());
-        if &found != expected {
+        if !found.eq_ignore_ascii_case(expected) {
             return Err(StudyError::Foreign {
                 path: shard.csv.clone(),
                 why: format!(
