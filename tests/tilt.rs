@@ -219,6 +219,48 @@ fn a_steep_crossing_at_the_tip_speed_does_not_make_a_feasible_problem_infeasible
     verify_front(&problem);
 }
 
+/// A small damping ratio that a pitch-axis wheel already meets: the
+/// lightest design lies on the pitch axis, at the requirement's edge, where
+/// the quartics' proof cannot decide; it is sampled, as off the axis, not
+/// dropped (the problem was called infeasible though a damping of 0 and of
+/// 1e-5 were not: found by review). The front is monotone in the
+/// requirement, and its lightest point meets it on a dense grid.
+#[test]
+fn a_small_damping_ratio_met_on_the_pitch_axis_is_not_called_infeasible() {
+    let text = std::fs::read_to_string(common::root().join(TILTED)).unwrap();
+    let line = text.lines().find(|l| l.starts_with("coupled = ")).unwrap();
+    let lightest = |damping: f64| {
+        let edited = text.replace(line, &format!("coupled = {{ damping = {damping:e} }}"));
+        let mut problem = Problem::from_toml_str(&edited).unwrap();
+        problem.front.points = 3;
+        let settings = SolveSettings::for_problem(&problem);
+        let solution = solve(&problem, &settings, &|_, _| {}).unwrap();
+        assert_eq!(solution.status, Status::Optimal, "damping {damping}");
+        (problem, solution.points[0].clone())
+    };
+    let (_, loose) = lightest(0.0);
+    let (problem, small) = lightest(5e-6);
+    assert!(small.wheel_weight >= loose.wheel_weight * (1.0 - 1e-9));
+    let coupled = small.coupled.as_ref().unwrap();
+    assert!(coupled.holds());
+    let axis = SpinAxis::vector(coupled.axis).unwrap();
+    let mass = CoupledMass::new(&problem.system, &small.wheel, &axis);
+    let env = problem.envelope;
+    let n = 61;
+    for i in 0..n {
+        let delta = along(env.drag_to_weight.lo, env.drag_to_weight.hi, n, i);
+        for j in 0..n {
+            let l = along(env.cable_length.lo, env.cable_length.hi, n, j);
+            let (_, damping, _) = roots_summary(&coupled_characteristic(
+                &mass,
+                &problem.system.flight(delta),
+                l,
+            ));
+            assert!(damping >= 5e-6, "ζ {damping} at D/W {delta}, cable {l}");
+        }
+    }
+}
+
 /// front.csv carries each point's axis, tilt angles and coupled worst
 /// cases as front.json does, and the method of each coupled requirement
 /// (empty for a kind not required).

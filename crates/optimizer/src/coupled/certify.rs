@@ -216,16 +216,25 @@ impl CoupledSizing<'_> {
                 value: requirement.express(found.value),
                 ..found
             };
+            let sampled_verdict = CoupledVerdict::Sampled(Sampled {
+                method: SAMPLED_METHOD,
+                worst: sampled,
+                points: worst.points,
+            });
             let verdict = if !requirement.met_by(sampled.value) {
                 CoupledVerdict::Fails(sampled)
             } else if along_pitch(axis) {
-                self.prove_along_pitch(wheel, &requirement, &at)
+                // A proof that cannot decide within its budget (a design at
+                // the very edge of a small damping ratio, where the roots
+                // sit within 1e-12 of the sector's edge) leaves the
+                // requirement as it is off the pitch axis: sampled, and
+                // said so, rather than the design dropped.
+                match self.prove_along_pitch(wheel, &requirement, &at) {
+                    CoupledVerdict::Unproven(_) => sampled_verdict,
+                    decided => decided,
+                }
             } else {
-                CoupledVerdict::Sampled(Sampled {
-                    method: SAMPLED_METHOD,
-                    worst: sampled,
-                    points: worst.points,
-                })
+                sampled_verdict
             };
             checks.push(CoupledCheck {
                 requirement,
