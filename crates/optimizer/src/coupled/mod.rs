@@ -106,6 +106,9 @@ pub(crate) fn solve(
             }
             Err(Some((delta, l))) => {
                 if !sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l)) {
+                    // A point the sizing already met: its spin set there was
+                    // not exact enough. A slightly faster spin may do.
+                    first = nudged(&sizing, &lightest);
                     break;
                 }
             }
@@ -207,8 +210,11 @@ pub(crate) fn solve(
             match result {
                 Ok(point) => points.push((index, point)),
                 Err(Some((delta, l))) => {
-                    sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l));
-                    failed.push((index, repaired));
+                    if sizing.learn(&mut set, sizing.point(delta, sizing.scales.length / l)) {
+                        failed.push((index, repaired));
+                    } else if let Some((_, point)) = nudged(&sizing, &repaired) {
+                        points.push((index, point));
+                    }
                 }
                 Err(None) => {}
             }
@@ -234,6 +240,31 @@ pub(crate) fn solve(
         info: info(&sizing, started, set.len()),
     }
 }
+
+/// The design with its spin raised, by 10⁻⁹ of `x = (ω1/ω_tip)²` and then
+/// fourfold steps up to [`MAX_NUDGE`], until its certificate holds; `None`
+/// when none does within the tip speed. For a design whose certificate
+/// fails at a point its sizing already met: there the spin set's edge was
+/// not exact, and the design sits just outside it.
+fn nudged(sizing: &CoupledSizing, d: &Design) -> Option<(Design, FrontPoint)> {
+    let mut step = 1e-9;
+    while step <= MAX_NUDGE {
+        let x_min = d.x_min * (1.0 + step);
+        if x_min > 1.0 {
+            return None;
+        }
+        let raised = Design { x_min, ..*d };
+        if let Ok(point) = sizing.front_point(&raised) {
+            return Some((raised, point));
+        }
+        step *= 4.0;
+    }
+    None
+}
+
+/// The largest relative rise of `x` a nudge tries (its energy costs as
+/// much, relatively).
+const MAX_NUDGE: f64 = 1e-3;
 
 /// Why no design exists: the heaviest wheel at the radius and axis that
 /// came closest to the tip speed, at the spin where its worst failing
@@ -326,4 +357,38 @@ pub(crate) fn undefined_modes() -> (ModeReport, ModeReport) {
         certify::undefined(Mode::Lateral),
         certify::undefined(Mode::Longitudinal),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_design_just_outside_its_spin_set_is_nudged_inside_it() {
+        let problem =
+            Problem::from_toml_str(include_str!("../../../../problems/container-tilted.toml"))
+                .unwrap();
+        let settings = SolveSettings::for_problem(&problem);
+        let sizing = CoupledSizing::new(&problem, &settings);
+        let mut set = sizing.corners();
+        let w = 0.5 * (problem.wheel.weight_fraction.lo + problem.wheel.weight_fraction.hi);
+        let d = sizing
+            .design_at(&mut set, w, None)
+            .expect("a design at mid weight");
+        assert!(d.x_min < 0.5, "well inside the tip speed: {}", d.x_min);
+        // 1e-4 too slow: its certificate fails where the spin set's edge is.
+        let slow = Design {
+            x_min: d.x_min * (1.0 - 1e-4),
+            ..d
+        };
+        assert!(sizing.front_point(&slow).is_err());
+        let (raised, point) = nudged(&sizing, &slow).expect("a faster spin holds");
+        assert!(raised.x_min > slow.x_min && raised.x_min <= slow.x_min * (1.0 + MAX_NUDGE));
+        assert!(point.coupled.as_ref().unwrap().holds());
+        // A design that holds is raised by the first step only.
+        if sizing.front_point(&d).is_ok() {
+            let (same, _) = nudged(&sizing, &d).unwrap();
+            assert_eq!(same.x_min, d.x_min * (1.0 + 1e-9));
+        }
+    }
 }
