@@ -520,20 +520,13 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
         number("radius"),
         number("spin_rate"),
     );
-    let beyond = common::run(&[
-        "check",
-        TILTED,
-        "--wheel-fraction",
-        &w,
-        "--radius",
-        &r,
-        "--spin",
-        &s,
-        "--tilt-to-roll",
-        "45",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    // `check` of that wheel in `file`, about the axis `flags` give.
+    let check_design = |file: &str, flags: &[&str], into: &std::path::Path| {
+        let design = ["--wheel-fraction", &w, "--radius", &r, "--spin", &s];
+        let rest = ["--out", into.to_str().unwrap()];
+        common::run(&[&["check", file][..], &design, flags, &rest].concat())
+    };
+    let beyond = check_design(TILTED, &["--tilt-to-roll", "45"], &out);
     assert_eq!(beyond.status.code(), Some(1));
     assert!(common::stdout(&beyond).contains("limit wheel.axis.tilt_to_roll"));
     // The point's own axis reversed is the same motion, within the ranges.
@@ -543,20 +536,7 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
         .iter()
         .map(|c| (-c.as_f64().unwrap()).to_string())
         .collect();
-    let flipped = common::run(&[
-        "check",
-        TILTED,
-        "--wheel-fraction",
-        &w,
-        "--radius",
-        &r,
-        "--spin",
-        &s,
-        "--axis",
-        &reversed.join(","),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let flipped = check_design(TILTED, &["--axis", &reversed.join(",")], &out);
     assert_eq!(
         flipped.status.code(),
         Some(0),
@@ -565,18 +545,7 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
     );
     // Tilt ranges do not say which axis to check; nothing is written.
     let bare = dir.join("bare");
-    let unsaid = common::run(&[
-        "check",
-        TILTED,
-        "--wheel-fraction",
-        &w,
-        "--radius",
-        &r,
-        "--spin",
-        &s,
-        "--out",
-        bare.to_str().unwrap(),
-    ]);
+    let unsaid = check_design(TILTED, &[], &bare);
     assert_eq!(unsaid.status.code(), Some(2));
     assert!(common::stderr(&unsaid).contains("--tilt-to-yaw"));
     assert!(!bare.exists());
@@ -639,17 +608,9 @@ fn the_command_line_solves_checks_and_refuses_tilted_problems() {
         text.replace("axis = \"pitch\"", "axis = [0.3, 0.9, 0.0]"),
     )
     .unwrap();
-    let design = ["--wheel-fraction", &w, "--radius", &r, "--spin", &s];
     let limit_broken = |file: &std::path::Path, axis: &[&str]| {
-        let checked = common::run(
-            &[
-                &["check", file.to_str().unwrap()][..],
-                &design,
-                axis,
-                &["--json", "--out", out.to_str().unwrap()],
-            ]
-            .concat(),
-        );
+        let flags = [axis, &["--json"]].concat();
+        let checked = check_design(file.to_str().unwrap(), &flags, &out);
         let json: serde_json::Value = serde_json::from_slice(&checked.stdout).unwrap();
         let limits = json["limits"].as_array().unwrap();
         limits.iter().find(|l| l["key"] == "wheel.axis").map(|l| {

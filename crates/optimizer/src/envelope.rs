@@ -314,11 +314,8 @@ fn search<F: EnvelopeFn>(
     below: f64,
     refined: usize,
 ) -> EnvelopePoint {
-    let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
-    let deltas: Vec<f64> =
-        linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
-    let cables: Vec<f64> =
-        linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
+    let (deltas, cables) = grid_points(envelope, grid);
+    let (n, m) = (deltas.len(), cables.len());
     // Row-major: values[i * m + j] is at (deltas[i], cables[j]).
     // The grid's buffer is reused from the last search on this thread: a
     // dense grid is 160 kB, and fresh pages cost more than filling them.
@@ -410,12 +407,20 @@ fn refine_minima<F: EnvelopeFn>(
     best
 }
 
+/// The D/W and cable lengths of a grid over the envelope: `grid`'s counts
+/// (at least 2 each) evenly spaced, both ends included exactly.
+pub fn grid_points(envelope: &Envelope, grid: GridSize) -> (Vec<f64>, Vec<f64>) {
+    let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
+    (
+        linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect(),
+        linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect(),
+    )
+}
+
 /// The smallest value of `f` over the continuous envelope from a grid of
-/// its values already computed: `values[i * m + j]` at the `i`-th of
-/// `grid.drag_to_weight` evenly spaced D/W and the `j`-th of
-/// `grid.cable_length` cable lengths, both ends included (a value that is
-/// NaN counts as `−∞`), then its `refined` lowest local minima refined
-/// with `f`. For margins that share their costly part (the roots), so
+/// its values already computed: `values[i * m + j]` at the `i`-th D/W and
+/// the `j`-th cable length of [`grid_points`] (a value that is NaN counts
+/// as `−∞`), then its `refined` lowest local minima refined with `f`. For margins that share their costly part (the roots), so
 /// that one pass over the grid serves them all.
 pub fn minimize_from_grid<F: EnvelopeFn>(
     envelope: &Envelope,
@@ -424,12 +429,12 @@ pub fn minimize_from_grid<F: EnvelopeFn>(
     refined: usize,
     f: &F,
 ) -> Minimum {
-    let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
-    assert_eq!(values.len(), n * m, "one value per grid point");
-    let deltas: Vec<f64> =
-        linspace(envelope.drag_to_weight.lo, envelope.drag_to_weight.hi, n).collect();
-    let cables: Vec<f64> =
-        linspace(envelope.cable_length.lo, envelope.cable_length.hi, m).collect();
+    let (deltas, cables) = grid_points(envelope, grid);
+    assert_eq!(
+        values.len(),
+        deltas.len() * cables.len(),
+        "one value per grid point"
+    );
     let values: Vec<f64> = values
         .iter()
         .map(|&v| if v.is_nan() { f64::NEG_INFINITY } else { v })

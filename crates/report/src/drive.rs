@@ -328,23 +328,23 @@ pub fn drive_csv(problem: &Problem, solution: &DriveSolution, run_id: &RunId) ->
             .iter()
             .map(|p| drive_values(&p.design).map(|x| x.to_string()).to_vec()),
     );
+    let header = front_csv_header();
+    let column = |name: &str| {
+        header
+            .split(',')
+            .position(|column| column == name)
+            .unwrap_or_else(|| panic!("front.csv has a {name} column"))
+    };
     // `active` names the drive's limits, as front.json's does, not only
     // the rim's.
-    let active_column = front_csv_header()
-        .split(',')
-        .position(|column| column == "active")
-        .expect("front.csv has an active column");
+    let active_column = column("active");
     let mut active = std::iter::once(None).chain(solution.points.iter().map(|p| {
         let names: Vec<&str> = p.active.iter().map(|limit| limit.name()).collect();
         Some(names.join(";"))
     }));
     // The drive's columns keep the place they had before the spin axis's
     // were added: right after `units`.
-    let at = front_csv_header()
-        .split(',')
-        .position(|column| column == "units")
-        .expect("front.csv has a units column")
-        + 1;
+    let at = column("units") + 1;
     for (record, extra) in reader.records().zip(extra) {
         let record = record.expect("front_csv writes valid CSV");
         let mut fields: Vec<String> = record.iter().map(str::to_owned).collect();

@@ -21,8 +21,10 @@ use crate::run::RunId;
 /// The version of slungwheel that wrote a file.
 pub const TOOL_VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// The kinds of requirement on the coupled motion, in `front.csv` order.
-const COUPLED_KINDS: [Kind; 3] = [Kind::Damping, Kind::DecayRate, Kind::HalfTime];
+/// The margins whose worst case `front.csv` gives with where it occurs,
+/// in order, for each mode and for the coupled motion (η has its own
+/// columns, from the original 13).
+const WORST_CASE_KINDS: [Kind; 3] = [Kind::Damping, Kind::DecayRate, Kind::HalfTime];
 
 /// The columns of `front.csv`, in order: the design and both modes' worst
 /// `η` with where it occurs (the 13 original columns, names and order
@@ -55,7 +57,7 @@ pub fn front_csv_header() -> String {
     .map(String::from)
     .to_vec();
     for mode in Mode::ALL {
-        for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
+        for kind in WORST_CASE_KINDS {
             let name = requirement_name(mode, kind);
             columns.push(name.clone());
             columns.push(format!("{name}_drag_to_weight"));
@@ -70,7 +72,7 @@ pub fn front_csv_header() -> String {
     }
     columns.extend(["active", "de_dw1", "units"].map(String::from));
     columns.extend(["axis_x", "axis_y", "axis_z", "tilt_to_yaw", "tilt_to_roll"].map(String::from));
-    for kind in COUPLED_KINDS {
+    for kind in WORST_CASE_KINDS {
         let name = format!("coupled_{}", kind.name());
         columns.push(name.clone());
         columns.push(format!("{name}_drag_to_weight"));
@@ -163,6 +165,16 @@ struct CoupledKindRecord {
 }
 
 impl CoupledRecord {
+    /// The worst case of `kind` (the coupled motion has no η).
+    fn of(&self, kind: Kind) -> Option<&CoupledKindRecord> {
+        match kind {
+            Kind::Damping => Some(&self.damping),
+            Kind::DecayRate => Some(&self.decay_rate),
+            Kind::HalfTime => Some(&self.half_time),
+            Kind::Hurwitz => None,
+        }
+    }
+
     pub(crate) fn new(system: &SlungLoad, report: &CoupledReport) -> Self {
         let kind_record = |kind: Kind| {
             let worst = report
@@ -604,17 +616,10 @@ fn csv_row(problem: &Problem, point: &FrontPoint, de_dw1: Option<f64>) -> Vec<St
         row.push(number(system.airspeed(report.eta.drag_to_weight)));
     }
     for report in [&point.lateral, &point.longitudinal] {
-        for kind in [Kind::Damping, Kind::DecayRate, Kind::HalfTime] {
+        for kind in WORST_CASE_KINDS {
             let p = report.worst(kind);
-            row.extend(
-                [
-                    p.value,
-                    p.drag_to_weight,
-                    system.airspeed(p.drag_to_weight),
-                    p.cable_length,
-                ]
-                .map(number),
-            );
+            let airspeed = system.airspeed(p.drag_to_weight);
+            row.extend([p.value, p.drag_to_weight, airspeed, p.cable_length].map(number));
         }
     }
     for report in [&point.lateral, &point.longitudinal] {
@@ -637,31 +642,17 @@ fn csv_row(problem: &Problem, point: &FrontPoint, de_dw1: Option<f64>) -> Vec<St
     };
     row.extend(axis.map(number));
     row.extend([tilt_to_yaw, tilt_to_roll].map(number));
-    for kind in COUPLED_KINDS {
-        match point
-            .coupled
-            .as_ref()
-            .and_then(|c| Some((c, c.worst(kind)?)))
-        {
-            Some((coupled, p)) => {
-                row.extend(
-                    [
-                        p.value,
-                        p.drag_to_weight,
-                        system.airspeed(p.drag_to_weight),
-                        p.cable_length,
-                    ]
-                    .map(number),
-                );
-                row.push(
-                    coupled
-                        .check_of(kind)
-                        .map_or_else(String::new, |c| match c.verdict {
-                            CoupledVerdict::Proven(_) => "proven".to_owned(),
-                            CoupledVerdict::Sampled(s) => s.method.to_owned(),
-                            _ => String::new(),
-                        }),
-                );
+    // As front.json's `coupled`: the same record, so the same numbers and
+    // the same method.
+    let coupled = point
+        .coupled
+        .as_ref()
+        .map(|c| CoupledRecord::new(system, c));
+    for kind in WORST_CASE_KINDS {
+        match coupled.as_ref().and_then(|c| c.of(kind)) {
+            Some(k) => {
+                row.extend([k.value, k.drag_to_weight, k.airspeed, k.cable_length].map(number));
+                row.push(k.method.unwrap_or_default().to_owned());
             }
             None => row.extend(std::iter::repeat_n(String::new(), 5)),
         }

@@ -229,20 +229,22 @@ impl Family {
     fn refined_edge_parameter(&self, z0: f64, d: Complex<f64>, t: f64) -> f64 {
         const STEPS: usize = 2;
         let at = |t: f64| Complex::new(z0, 0.0) + d * t;
-        let x_of = |z: Complex<f64>| -(self.p0.eval_complex(z) / self.p1.eval_complex(z)).re;
-        let residual = |t: f64, x: f64| {
+        // `p0(z) + x·p1(z)` at `z(t)`, and `p1(z)`, its derivative in `x`.
+        let evaluate = |t: f64, x: f64| {
             let z = at(t);
-            (self.p0.eval_complex(z) + self.p1.eval_complex(z) * x).norm()
+            let along_x = self.p1.eval_complex(z);
+            (self.p0.eval_complex(z) + along_x * x, along_x)
         };
-        let (mut t, mut x) = (t, x_of(at(t)));
-        let mut r = residual(t, x);
+        let mut t = t;
+        let (v0, mut along_x) = (self.p0.eval_complex(at(t)), self.p1.eval_complex(at(t)));
+        let mut x = -(v0 / along_x).re;
+        let mut value = v0 + along_x * x;
         for _ in 0..STEPS {
+            let r = value.norm();
             if r == 0.0 || !r.is_finite() {
                 break;
             }
             let z = at(t);
-            let value = self.p0.eval_complex(z) + self.p1.eval_complex(z) * x;
-            let along_x = self.p1.eval_complex(z);
             let along_t = (self.slope0.eval_complex(z) + self.slope1.eval_complex(z) * x) * d;
             // [Re ∂x, Re ∂t; Im ∂x, Im ∂t] (dx, dt) = −(Re F, Im F).
             let det = along_x.re * along_t.im - along_t.re * along_x.im;
@@ -252,13 +254,13 @@ impl Family {
             let dx = (-value.re * along_t.im + value.im * along_t.re) / det;
             let dt = (-along_x.re * value.im + along_x.im * value.re) / det;
             let (t_next, x_next) = (t + dt, x + dx);
-            let r_next = residual(t_next, x_next);
+            let (value_next, along_x_next) = evaluate(t_next, x_next);
             // A NaN residual is no improvement either.
-            let improved = r_next.partial_cmp(&r) == Some(std::cmp::Ordering::Less);
+            let improved = value_next.norm().partial_cmp(&r) == Some(std::cmp::Ordering::Less);
             if !improved || t_next <= 0.0 {
                 break;
             }
-            (t, x, r) = (t_next, x_next, r_next);
+            (t, x, value, along_x) = (t_next, x_next, value_next, along_x_next);
         }
         t
     }

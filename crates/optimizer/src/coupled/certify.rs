@@ -23,7 +23,6 @@ use model::{FlightCondition, Mode, Wheel};
 use stability::affine_family::RootRegion;
 
 use crate::envelope::{self, EnvelopePoint};
-use crate::problem::Range;
 use crate::proof::Outcome;
 use crate::requirement::{Kind, Requirement};
 use crate::solver::{
@@ -115,19 +114,12 @@ impl CoupledSizing<'_> {
     fn worst(&self, mass: &CoupledMass, factor: usize) -> Worst {
         let env = &self.problem.envelope;
         let grid = self.settings.grid.denser(factor);
-        let (n, m) = (grid.drag_to_weight.max(2), grid.cable_length.max(2));
-        let at = |range: Range, i: usize, n: usize| {
-            if i + 1 == n {
-                range.hi
-            } else {
-                range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64
-            }
-        };
-        let (mut decay, mut damping) = (Vec::with_capacity(n * m), Vec::with_capacity(n * m));
-        for i in 0..n {
-            let delta = at(env.drag_to_weight, i, n);
-            for j in 0..m {
-                let (d, z) = self.margins_at(mass, delta, at(env.cable_length, j, m));
+        let (deltas, cables) = envelope::grid_points(env, grid);
+        let points = deltas.len() * cables.len();
+        let (mut decay, mut damping) = (Vec::with_capacity(points), Vec::with_capacity(points));
+        for &delta in &deltas {
+            for &l in &cables {
+                let (d, z) = self.margins_at(mass, delta, l);
                 decay.push(d);
                 damping.push(z);
             }
@@ -140,7 +132,7 @@ impl CoupledSizing<'_> {
         let worst = Worst {
             decay_rate: decay.point,
             damping: damping.point,
-            points: (n * m) as u64 + decay.evaluations + damping.evaluations,
+            points: points as u64 + decay.evaluations + damping.evaluations,
         };
         self.count(worst.points);
         worst
