@@ -27,6 +27,7 @@ pub struct ComplexInterval {
 
 impl ComplexInterval {
     /// The complex number `z`, exactly.
+    #[inline]
     pub fn point(z: Complex<f64>) -> Self {
         ComplexInterval {
             re: Interval::point(z.re),
@@ -35,6 +36,7 @@ impl ComplexInterval {
     }
 
     /// The real interval `x`.
+    #[inline]
     pub fn real(x: Interval) -> Self {
         ComplexInterval {
             re: x,
@@ -48,6 +50,15 @@ impl ComplexInterval {
         ComplexInterval {
             re: side(z.re),
             im: side(z.im),
+        }
+    }
+
+    /// The rectangle `|re − z.re| ≤ rx`, `|im − z.im| ≤ ry`.
+    pub fn around_with(z: Complex<f64>, rx: f64, ry: f64) -> Self {
+        let side = |c: f64, r: f64| Interval::new((c - r).min(c), (c + r).max(c));
+        ComplexInterval {
+            re: side(z.re, rx),
+            im: side(z.im, ry),
         }
     }
 
@@ -78,7 +89,17 @@ impl ComplexInterval {
         }
     }
 
+    /// The rectangle times the complex number `z`.
+    #[inline]
+    pub fn times_point(&self, z: Complex<f64>) -> ComplexInterval {
+        ComplexInterval {
+            re: self.re.times(z.re) - self.im.times(z.im),
+            im: self.re.times(z.im) + self.im.times(z.re),
+        }
+    }
+
     /// The rectangle times a real interval.
+    #[inline]
     pub fn scale(&self, k: Interval) -> ComplexInterval {
         ComplexInterval {
             re: self.re * k,
@@ -107,6 +128,7 @@ impl ComplexInterval {
 
 impl Add for ComplexInterval {
     type Output = Self;
+    #[inline]
     fn add(self, b: Self) -> Self {
         ComplexInterval {
             re: self.re + b.re,
@@ -117,6 +139,7 @@ impl Add for ComplexInterval {
 
 impl Sub for ComplexInterval {
     type Output = Self;
+    #[inline]
     fn sub(self, b: Self) -> Self {
         ComplexInterval {
             re: self.re - b.re,
@@ -127,6 +150,7 @@ impl Sub for ComplexInterval {
 
 impl Neg for ComplexInterval {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         ComplexInterval {
             re: -self.re,
@@ -137,6 +161,7 @@ impl Neg for ComplexInterval {
 
 impl Mul for ComplexInterval {
     type Output = Self;
+    #[inline]
     fn mul(self, b: Self) -> Self {
         ComplexInterval {
             re: self.re * b.re - self.im * b.im,
@@ -145,23 +170,102 @@ impl Mul for ComplexInterval {
     }
 }
 
-/// `Σ c[i] z^(n−i)` (coefficients highest power first) by Horner's rule.
-pub fn evaluate(coeffs: &[Interval], z: ComplexInterval) -> ComplexInterval {
-    coeffs
-        .iter()
-        .fold(ComplexInterval::real(Interval::point(0.0)), |acc, &c| {
-            acc * z + ComplexInterval::real(c)
-        })
+/// Most terms of an [`Expansion`]: polynomials of degree up to 8.
+pub const EXPANSION_TERMS: usize = 9;
+
+/// Polynomials expanded about a point `z`: enclosures of `p(z)`, `p'(z)`,
+/// `p''(z)/2`, … (Taylor's coefficients, lowest order first), for every
+/// polynomial of a family.
+///
+/// On a rectangle about `z` the expansion's terms carry the true size of
+/// each derivative at `z`, where Horner's rule on the rectangle itself
+/// carries the sum of the magnitudes of the terms that make it up: near a
+/// lightly damped root those nearly cancel.
+#[derive(Debug, Clone, Copy)]
+pub struct Expansion {
+    centre: Complex<f64>,
+    terms: [ComplexInterval; EXPANSION_TERMS],
+    len: usize,
 }
 
-/// The derivative's coefficients, highest power first.
-pub fn derivative(coeffs: &[Interval]) -> Vec<Interval> {
-    let n = coeffs.len().saturating_sub(1);
-    coeffs[..n]
-        .iter()
-        .enumerate()
-        .map(|(i, &c)| c * Interval::point((n - i) as f64))
-        .collect()
+impl Expansion {
+    /// The polynomial with coefficients (highest power first) in `coeffs`
+    /// about `z`, by repeated synthetic division.
+    ///
+    /// # Panics
+    /// If the degree exceeds 8.
+    pub fn of(coeffs: &[Interval], z: Complex<f64>) -> Self {
+        let len = coeffs.len();
+        assert!(len <= EXPANSION_TERMS, "degree {} > 8", len - 1);
+        let zero = ComplexInterval::real(Interval::point(0.0));
+        // Highest power first while dividing, reversed at the end.
+        let mut c = [zero; EXPANSION_TERMS];
+        for (slot, &x) in c.iter_mut().zip(coeffs) {
+            *slot = ComplexInterval::real(x);
+        }
+        let n = len.saturating_sub(1);
+        for i in 0..n {
+            for j in 1..=(n - i) {
+                c[j] = c[j] + c[j - 1].times_point(z);
+            }
+        }
+        c[..len].reverse();
+        Expansion {
+            centre: z,
+            terms: c,
+            len,
+        }
+    }
+
+    /// Adds `other` (about the same point) times the real interval `k`,
+    /// term by term: `p + k q` for every `k` in it.
+    pub fn add_scaled(&mut self, other: &Expansion, k: Interval) {
+        debug_assert_eq!(self.centre, other.centre);
+        self.len = self.len.max(other.len);
+        for (t, o) in self.terms.iter_mut().zip(&other.terms[..other.len]) {
+            *t = *t + o.scale(k);
+        }
+    }
+
+    /// The point expanded about.
+    pub fn centre(&self) -> Complex<f64> {
+        self.centre
+    }
+
+    /// `p(z)`.
+    pub fn value(&self) -> ComplexInterval {
+        self.terms[0]
+    }
+
+    /// `p'(z)`.
+    pub fn slope_at_centre(&self) -> ComplexInterval {
+        self.terms[1]
+    }
+
+    /// `p(Λ)` for a rectangle `Λ` holding the centre.
+    pub fn value_over(&self, lambda: ComplexInterval) -> ComplexInterval {
+        let h = lambda - ComplexInterval::point(self.centre);
+        self.terms[..self.len]
+            .iter()
+            .rev()
+            .fold(ComplexInterval::real(Interval::point(0.0)), |acc, &t| {
+                acc * h + t
+            })
+    }
+
+    /// `p'(Λ)` for a rectangle `Λ` holding the centre.
+    pub fn slope_over(&self, lambda: ComplexInterval) -> ComplexInterval {
+        let h = lambda - ComplexInterval::point(self.centre);
+        self.terms[..self.len]
+            .iter()
+            .enumerate()
+            .skip(1)
+            .rev()
+            .fold(
+                ComplexInterval::real(Interval::point(0.0)),
+                |acc, (j, &t)| acc * h + t.scale(Interval::point(j as f64)),
+            )
+    }
 }
 
 /// A rectangle holding exactly one root of every polynomial with
@@ -173,47 +277,75 @@ pub fn enclose_root(
     guess: Complex<f64>,
     radius: f64,
 ) -> Option<ComplexInterval> {
-    let at_guess = evaluate(coeffs, ComplexInterval::point(guess));
-    let slope = derivative(coeffs);
-    enclose_root_with(&|z| evaluate(&slope, z), at_guess, guess, radius)
+    enclose_root_with(&Expansion::of(coeffs, guess), radius)
 }
 
-/// [`enclose_root`] for a family of polynomials given by enclosures of
-/// their values at `guess` and of their derivatives over a rectangle
-/// (`slope`): the family's values are often correlated, and a mean-value
-/// form encloses them far more tightly than evaluating with each
-/// coefficient's interval; those enclosures set the rectangle's size and
-/// whether the test succeeds.
-pub fn enclose_root_with(
-    slope: &dyn Fn(ComplexInterval) -> ComplexInterval,
-    at_guess: ComplexInterval,
-    guess: Complex<f64>,
-    radius: f64,
-) -> Option<ComplexInterval> {
-    let z = ComplexInterval::point(guess);
-    let slope_at_guess = slope(z).mid();
+/// [`enclose_root`] for a family of polynomials given by their expansion
+/// about the approximate root (`at_guess`): the family's values are often correlated,
+/// and a mean-value form encloses them far more tightly than evaluating
+/// with each coefficient's interval; those enclosures set the rectangle's
+/// size and whether the test succeeds.
+///
+/// The rectangle's two half-widths grow separately, from the Newton step's
+/// own spread (and at least `radius`), towards where the operator points:
+/// a lightly damped root moves mostly along the imaginary axis, and a
+/// square as tall as that motion would be as wide, blurring the real part,
+/// which is what a damping ratio depends on.
+pub fn enclose_root_with(at_guess: &Expansion, radius: f64) -> Option<ComplexInterval> {
+    let guess = at_guess.centre;
+    // Krawczyk's operator about the expansion's centre on `lambda`, with
+    // a bound on its contraction factor `|1 − Y p'(Λ)|`.
+    let krawczyk = |e: &Expansion, lambda: ComplexInterval| {
+        let slope_at_z = e.slope_at_centre().mid();
+        if slope_at_z.norm() == 0.0 || !slope_at_z.norm().is_finite() {
+            return None;
+        }
+        let point = ComplexInterval::point(e.centre);
+        let y = Complex::new(1.0, 0.0) / slope_at_z;
+        let one = ComplexInterval::real(Interval::point(1.0));
+        let contraction = one - e.slope_over(lambda).times_point(y);
+        let factor = contraction.re.mag() + contraction.im.mag();
+        Some((
+            point - e.value().times_point(y) + contraction * (lambda - point),
+            factor,
+        ))
+    };
+    let reach = |i: Interval, c: f64| (i.lo - c).abs().max((i.hi - c).abs());
+    // The first rectangle: the Newton step's own spread, `z − Y p(z)` over
+    // the family, with room to spare.
+    let slope_at_guess = at_guess.slope_at_centre().mid();
     if slope_at_guess.norm() == 0.0 || !slope_at_guess.norm().is_finite() {
         return None;
     }
-    let y = ComplexInterval::point(Complex::new(1.0, 0.0) / slope_at_guess);
-    let one = ComplexInterval::real(Interval::point(1.0));
-    let mut r = radius.max(f64::MIN_POSITIVE);
-    for _ in 0..6 {
-        let lambda = ComplexInterval::around(guess, r);
-        let k = z - y * at_guess + (one - y * slope(lambda)) * (lambda - z);
+    let step = ComplexInterval::point(guess)
+        - at_guess
+            .value()
+            .times_point(Complex::new(1.0, 0.0) / slope_at_guess);
+    let least = radius.max(f64::MIN_POSITIVE);
+    let mut rx = (1.5 * reach(step.re, guess.re)).max(least);
+    let mut ry = (1.5 * reach(step.im, guess.im)).max(least);
+    for _ in 0..8 {
+        let lambda = ComplexInterval::around_with(guess, rx, ry);
+        let (k, factor) = krawczyk(at_guess, lambda)?;
         if k.inside(&lambda) {
             return Some(k);
         }
-        // Inflate towards where the operator points, and retry.
-        let spread = (k.re.lo - guess.re)
-            .abs()
-            .max((k.re.hi - guess.re).abs())
-            .max((k.im.lo - guess.im).abs())
-            .max((k.im.hi - guess.im).abs());
-        if !spread.is_finite() {
+        let (sx, sy) = (reach(k.re, guess.re), reach(k.im, guess.im));
+        // A larger rectangle only loosens the bound on the contraction:
+        // once it reaches 1 the test is given up (it can only fail to
+        // prove, never claim falsely).
+        if !(sx.is_finite() && sy.is_finite()) || factor >= 1.0 {
             return None;
         }
-        r = (2.0 * r).max(1.5 * spread);
+        // Grow each side the operator overran; both when neither did (a
+        // tie at the boundary).
+        let (over_x, over_y) = (sx >= rx, sy >= ry);
+        if over_x || !over_y {
+            rx = (1.5 * rx).max(1.5 * sx);
+        }
+        if over_y || !over_x {
+            ry = (1.5 * ry).max(1.5 * sy);
+        }
     }
     None
 }
@@ -222,6 +354,15 @@ pub fn enclose_root_with(
 mod tests {
     use super::*;
     use crate::poly::Poly;
+
+    /// `Σ c[i] z^(n−i)` (coefficients highest power first) by Horner's rule.
+    fn evaluate(coeffs: &[Interval], z: ComplexInterval) -> ComplexInterval {
+        coeffs
+            .iter()
+            .fold(ComplexInterval::real(Interval::point(0.0)), |acc, &c| {
+                acc * z + ComplexInterval::real(c)
+            })
+    }
 
     #[test]
     fn encloses_each_root_of_a_quartic_with_uncertain_coefficients() {
@@ -275,5 +416,67 @@ mod tests {
         let q = b.recip();
         let exact = Complex::new(1.0, 0.0) / Complex::new(0.25, 4.0);
         assert!(q.re.contains(exact.re) && q.im.contains(exact.im));
+    }
+
+    #[test]
+    fn an_expansion_reproduces_the_polynomial_exactly_on_dyadic_data() {
+        // 2λ⁴ − 3λ³ + 5λ − 7 about z = 0.5 + 0.25j: every product and sum
+        // is exact in f64, so each enclosure must hold the exact value, to
+        // within the ulps that products are rounded outwards by.
+        let coeffs = [2.0, -3.0, 0.0, 5.0, -7.0].map(Interval::point);
+        let z = Complex::new(0.5, 0.25);
+        let p = |x: Complex<f64>| {
+            [2.0, -3.0, 0.0, 5.0, -7.0]
+                .iter()
+                .fold(Complex::new(0.0, 0.0), |acc, &c| acc * x + c)
+        };
+        let slope = |x: Complex<f64>| {
+            [8.0, -9.0, 0.0, 5.0]
+                .iter()
+                .fold(Complex::new(0.0, 0.0), |acc, &c| acc * x + c)
+        };
+        let holds = |i: ComplexInterval, x: Complex<f64>| {
+            i.re.contains(x.re) && i.im.contains(x.im) && i.radius() < 1e-13
+        };
+        let e = Expansion::of(&coeffs, z);
+        assert!(holds(e.value(), p(z)), "{:?} vs {}", e.value(), p(z));
+        assert!(holds(e.slope_at_centre(), slope(z)));
+        for h in [
+            Complex::new(0.125, 0.0),
+            Complex::new(-0.25, 0.5),
+            Complex::new(0.0, -0.375),
+        ] {
+            let at = ComplexInterval::point(z + h);
+            let (value, derivative) = (e.value_over(at), e.slope_over(at));
+            assert!(holds(value, p(z + h)), "{value:?} vs {}", p(z + h));
+            assert!(holds(derivative, slope(z + h)));
+            // Plain Horner on the same point agrees.
+            assert!(holds(evaluate(&coeffs, at), p(z + h)));
+        }
+    }
+
+    #[test]
+    fn a_family_whose_roots_move_along_the_imaginary_axis_gets_a_flat_rectangle() {
+        // λ² + 0.02 λ + k, k ∈ [0.9, 1.1]: the roots −0.01 ± j√(k − 10⁻⁴)
+        // move by about ±0.05 in frequency and not at all in real part.
+        let coeffs = [
+            Interval::point(1.0),
+            Interval::point(0.02),
+            Interval::new(0.9, 1.1),
+        ];
+        let guess = Complex::new(-0.01, 1.0);
+        let b = enclose_root_with(&Expansion::of(&coeffs, guess), 1e-12).expect("an enclosure");
+        for k in [0.9, 0.95, 1.0, 1.05, 1.1] {
+            let im = (k - 1e-4_f64).sqrt();
+            assert!(
+                b.re.contains(-0.01) && b.im.contains(im),
+                "{b:?} misses k = {k}"
+            );
+        }
+        // The real part stays sharp: a square as tall as the motion would
+        // leave every damping ratio from −5 % to 5 % possible.
+        assert!(b.im.width() > 0.09, "{b:?}");
+        assert!(b.re.width() < 0.2 * b.im.width(), "{b:?}");
+        assert!(b.im.lo > 0.0);
     }
 }

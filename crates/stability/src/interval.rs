@@ -180,6 +180,25 @@ impl Interval {
         (lo <= hi).then_some(Interval { lo, hi })
     }
 
+    /// The interval times the number `x`.
+    #[inline]
+    pub fn times(self, x: f64) -> Interval {
+        let (lo, hi) = if x >= 0.0 {
+            (mul_down(self.lo, x), mul_up(self.hi, x))
+        } else {
+            (mul_down(self.hi, x), mul_up(self.lo, x))
+        };
+        Interval {
+            lo: if lo.is_nan() { f64::NEG_INFINITY } else { lo },
+            hi: if hi.is_nan() { f64::INFINITY } else { hi },
+        }
+    }
+
+    /// The largest magnitude of a member, `max(|lo|, |hi|)`.
+    pub fn mag(self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
+    }
+
     /// `hi − lo`, rounded up.
     pub fn width(self) -> f64 {
         add_up(self.hi, -self.lo)

@@ -29,7 +29,8 @@
 //! A box that is proven is done; a condition below zero at a box's centre
 //! (certainly, in interval arithmetic) refutes the requirement there;
 //! otherwise the box is reduced to a face where every open quantity is
-//! monotone, or halved across its wider side (relative to the envelope).
+//! monotone, or halved across its wider side (relative to the envelope)
+//! or, for the roots, across the variable that moves them most.
 //! A box budget, and a floor on box widths, end a proof that can neither
 //! succeed nor fail — a margin within rounding of its requirement — as
 //! undecided; an undecided design is never reported as meeting its
@@ -300,6 +301,8 @@ impl Prover {
                 let mut test = RootTest {
                     source: &source,
                     zeta,
+                    motion: None,
+                    centre_verdict: None,
                 };
                 run(&mut test, whole, budget)
             }

@@ -7,16 +7,23 @@
 //! in a rectangle that holds exactly one root of every quartic of the box;
 //! rectangles that are pairwise disjoint, one per root (a complex root's
 //! conjugate is its mirror image), account for all four. A root's damping
-//! ratio `−Re λ/|λ|` is then enclosed over the box by the mean-value form: its value at the centre
-//! (from a tight enclosure of the centre's root) plus its gradient over the
-//! box, from `dλ/dx = −(∂p/∂x)(λ)/p'(λ)` evaluated on the rectangle. Roots
-//! are well conditioned where the coefficients' expanded conditions
-//! (resultants, Hurwitz determinants of rotated polynomials) are not: a
-//! lightly damped quartic makes those tiny differences of large terms, but
-//! moves its roots smoothly.
+//! ratio `−Re λ/|λ|` is then enclosed over the box by the mean-value form:
+//! its value at the centre (from a tight enclosure of the centre's root)
+//! plus its gradient over the box, from `dλ/dx = −(∂p/∂x)(λ)/p'(λ)`
+//! evaluated on the rectangle. Roots are well conditioned where the
+//! coefficients' expanded conditions (resultants, Hurwitz determinants of
+//! rotated polynomials) are not: a lightly damped quartic makes those tiny
+//! differences of large terms, but moves its roots smoothly.
+//!
+//! Every polynomial is evaluated on a rectangle through its expansion about
+//! the root's approximation ([`Expansion`]), the mean-value form in
+//! `(δ, u)` applied term by term, so that the near cancellation of the
+//! terms of `p'` at a lightly damped root does not widen the result. The
+//! box is split across the variable that moves the roots most; where they
+//! move across it by a fair part of their separation no enclosure is tried.
 
 use stability::Complex;
-use stability::complex_interval::{ComplexInterval, derivative, enclose_root_with, evaluate};
+use stability::complex_interval::{ComplexInterval, Expansion, enclose_root_with};
 use stability::{Dual, Interval};
 
 use super::QuarticSource;
@@ -53,15 +60,13 @@ fn approximate_roots(coeffs: &[Interval]) -> Option<Vec<Complex<f64>>> {
 }
 
 /// One rectangle per root, pairwise disjoint with each other and with
-/// every conjugate, or `None`. `value_at(z)` encloses the polynomials'
-/// values at `z`; `radius(z)` is the first half-width tried.
-fn enclose_all(
+/// every conjugate, or `None`. `expand(z)` expands the polynomials about
+/// `z`; each root's rectangle comes with the expansion about its guess.
+fn enclose_all<X>(
     degree: usize,
     guesses: &[Complex<f64>],
-    value_at: impl Fn(Complex<f64>) -> ComplexInterval,
-    slope: &dyn Fn(ComplexInterval) -> ComplexInterval,
-    radius: impl Fn(Complex<f64>) -> f64,
-) -> Option<Vec<ComplexInterval>> {
+    expand: impl Fn(Complex<f64>) -> (Expansion, X),
+) -> Option<Vec<(ComplexInterval, Expansion, X)>> {
     let mut boxes = Vec::with_capacity(guesses.len());
     let mut count = 0;
     for &z in guesses {
@@ -69,12 +74,13 @@ fn enclose_all(
         // rectangle is symmetric about the axis, so its one root is real.
         let real = z.im.abs() <= 1e-9 * z.norm().max(f64::MIN_POSITIVE);
         let guess = if real { Complex::new(z.re, 0.0) } else { z };
-        let b = enclose_root_with(slope, value_at(guess), guess, radius(guess))?;
+        let (expansion, extra) = expand(guess);
+        let b = enclose_root_with(&expansion, tight(guess))?;
         if !real && b.im.lo <= 0.0 {
             return None;
         }
         count += if real { 1 } else { 2 };
-        boxes.push(b);
+        boxes.push((b, expansion, extra));
     }
     if count != degree {
         return None;
@@ -85,7 +91,8 @@ fn enclose_all(
     };
     for i in 0..boxes.len() {
         for j in 0..i {
-            if !boxes[i].disjoint(&boxes[j]) || !boxes[i].disjoint(&conjugate(&boxes[j])) {
+            let (a, b) = (&boxes[i].0, &boxes[j].0);
+            if !a.disjoint(b) || !a.disjoint(&conjugate(b)) {
                 return None;
             }
         }
@@ -93,77 +100,133 @@ fn enclose_all(
     Some(boxes)
 }
 
+/// The largest first-order motion of the roots across a box, relative to
+/// their least separation, at which their enclosure over it is tried
+/// (none succeeded above 0.13 on the shipped example).
+const MOST_MOTION: f64 = 0.15;
+
+/// The least half-width of a root's rectangle: a few thousand ulps of it.
+fn tight(z: Complex<f64>) -> f64 {
+    1e-12 * z.norm().max(1e-300)
+}
+
 pub(crate) struct RootTest<'a, S: QuarticSource> {
     pub source: &'a S,
     /// The least damping ratio.
     pub zeta: f64,
+    /// The roots' first-order motion across the last box enclosed, by
+    /// variable.
+    pub motion: Option<[f64; 2]>,
+    /// The verdict at the centre of the last box enclosed, by its bits.
+    pub centre_verdict: Option<((u64, u64), PointVerdict)>,
+}
+
+/// The verdict on rectangles holding all of a quartic's roots.
+fn verdict<'r>(roots: impl Iterator<Item = &'r ComplexInterval>, zeta: f64) -> PointVerdict {
+    let mut verdict = PointVerdict::Holds;
+    for root in roots {
+        let e = excess(root, zeta);
+        if e.hi < 0.0 {
+            return PointVerdict::Fails;
+        }
+        if e.lo < 0.0 {
+            verdict = PointVerdict::Unknown;
+        }
+    }
+    verdict
 }
 
 impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
+    fn split_across(&self) -> Option<usize> {
+        let [delta, u] = self.motion?;
+        Some(if delta >= u { 0 } else { 1 })
+    }
+
     fn enclose(&mut self, cell: &Cell) -> Option<Enclosure> {
+        self.motion = None;
+        self.centre_verdict = None;
         let (cd, cu) = cell.centre();
-        let centre: Vec<Interval> = self
+        let centre = self
             .source
             .quartic(Interval::point(cd), Interval::point(cu))
-            .a
-            .to_vec();
-        let over: Vec<Dual<2>> = self
+            .a;
+        let over = self
             .source
             .quartic(cell.delta, Dual::<2>::variable(1, cell.u))
-            .a
-            .to_vec();
-        let gradient_coeffs: [Vec<Interval>; 2] =
-            std::array::from_fn(|k| over.iter().map(|c| c.gradient[k]).collect());
+            .a;
+        let gradient_coeffs: [[Interval; 5]; 2] =
+            std::array::from_fn(|k| over.map(|c| c.gradient[k]));
         let offsets = [
             cell.delta - Interval::point(cd),
             cell.u - Interval::point(cu),
         ];
         let degree = centre.len() - 1;
         let guesses = approximate_roots(&centre)?;
-        let tight = |z: Complex<f64>| 1e-12 * z.norm().max(1e-300);
-        let centre_slope = derivative(&centre);
-        let at_centre = enclose_all(
-            degree,
-            &guesses,
-            |z| evaluate(&centre, ComplexInterval::point(z)),
-            &|z| evaluate(&centre_slope, z),
-            tight,
-        )?;
-        // The box's polynomials at z by the mean-value form in (δ, u):
-        // p(z; c) + Σ (∂p/∂x_k)(z) (x_k − c_k).
-        let value_at = |z: Complex<f64>| {
-            let point = ComplexInterval::point(z);
-            (0..2).fold(evaluate(&centre, point), |acc, k| {
-                acc + evaluate(&gradient_coeffs[k], point).scale(offsets[k])
+        let at_centre = enclose_all(degree, &guesses, |z| (Expansion::of(&centre, z), ()));
+        // The search asks for the centre's verdict next when the box is
+        // not proven.
+        self.centre_verdict = Some((
+            (cd.to_bits(), cu.to_bits()),
+            at_centre.as_ref().map_or(PointVerdict::Unknown, |roots| {
+                verdict(roots.iter().map(|(root, ..)| root), self.zeta)
+            }),
+        ));
+        let at_centre = at_centre?;
+        // How far each variable moves the roots across the box, to first
+        // order, `|dλ/dx_k| · (half-width)`: where the roots cannot be
+        // enclosed, or their margins not proven, the box is split across
+        // the variable that moves them most.
+        let horner = |c: &[Interval], z: Complex<f64>| {
+            c.iter()
+                .fold(Complex::new(0.0, 0.0), |acc, x| acc * z + x.mid())
+        };
+        let centre_slope: [Interval; 4] =
+            std::array::from_fn(|i| centre[i] * Interval::point((4 - i) as f64));
+        let mut motion = [0.0_f64; 2];
+        for &z in &guesses {
+            let slope = horner(&centre_slope, z).norm();
+            for k in 0..2 {
+                let d = horner(&gradient_coeffs[k], z).norm() / slope;
+                motion[k] = motion[k].max(d * offsets[k].mag());
+            }
+        }
+        self.motion = Some(motion);
+        // Roots that move across the box by more than a fair part of
+        // their distance from each other (or from their mirror images)
+        // cannot be enclosed over it: Krawczyk's contraction fails.
+        let separation = guesses
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                guesses[..i]
+                    .iter()
+                    .flat_map(move |b| [(a - b).norm(), (a - b.conj()).norm()])
+                    .chain([2.0 * a.im.abs()].into_iter().filter(|&d| d > 0.0))
             })
+            .fold(f64::INFINITY, f64::min);
+        if motion[0] + motion[1] > MOST_MOTION * separation {
+            return None;
+        }
+        // The box's polynomials about z by the mean-value form in (δ, u),
+        // term by term: p(z + h; c) + Σ (∂p/∂x_k)(z + h) (x_k − c_k); and
+        // the ∂p/∂x_k themselves.
+        let expand = |z: Complex<f64>| {
+            let gradients = gradient_coeffs.each_ref().map(|g| Expansion::of(g, z));
+            let mut e = Expansion::of(&centre, z);
+            for (g, &offset) in gradients.iter().zip(&offsets) {
+                e.add_scaled(g, offset);
+            }
+            (e, gradients)
         };
-        // The box's derivatives over a rectangle, the same way:
-        // p'(Λ; c) + Σ (∂p'/∂x_k)(Λ) (x_k − c_k).
-        let gradient_slopes: [Vec<Interval>; 2] =
-            std::array::from_fn(|k| derivative(&gradient_coeffs[k]));
-        let slope_over = |z: ComplexInterval| {
-            (0..2).fold(evaluate(&centre_slope, z), |acc, k| {
-                acc + evaluate(&gradient_slopes[k], z).scale(offsets[k])
-            })
-        };
-        // A first half-width: how far that value can move the root.
-        let spread = |z: Complex<f64>| {
-            let p = value_at(z);
-            let size = p.re.lo.abs().max(p.re.hi.abs()) + p.im.lo.abs().max(p.im.hi.abs());
-            let d = evaluate(&centre_slope, ComplexInterval::point(z))
-                .mid()
-                .norm();
-            (2.0 * size / d).max(tight(z))
-        };
-        let guesses: Vec<Complex<f64>> = at_centre.iter().map(ComplexInterval::mid).collect();
-        let over_box = enclose_all(degree, &guesses, value_at, &slope_over, spread)?;
+        let guesses: Vec<Complex<f64>> = at_centre.iter().map(|(b, ..)| b.mid()).collect();
+        let over_box = enclose_all(degree, &guesses, expand)?;
         let mut e = Enclosure::new(0);
-        for (root, point) in over_box.iter().zip(&at_centre) {
+        for ((root, family, gradients), (point, ..)) in over_box.iter().zip(&at_centre) {
             // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
-            let inverse_slope = slope_over(*root).recip();
+            let inverse_slope = family.slope_over(*root).recip();
             let (dx, dy) = slope(root);
             let gradient: [Interval; 2] = std::array::from_fn(|k| {
-                let d = -(evaluate(&gradient_coeffs[k], *root) * inverse_slope);
+                let d = -(gradients[k].value_over(*root) * inverse_slope);
                 dx * d.re + dy * d.im
             });
             let natural = excess(root, self.zeta);
@@ -175,36 +238,23 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
-        let coeffs: Vec<Interval> = self
+        if let Some((at, verdict)) = self.centre_verdict
+            && at == (delta.to_bits(), u.to_bits())
+        {
+            return verdict;
+        }
+        let coeffs = self
             .source
             .quartic(Interval::point(delta), Interval::point(u))
-            .a
-            .to_vec();
+            .a;
         let Some(guesses) = approximate_roots(&coeffs) else {
             return PointVerdict::Unknown;
         };
-        let tight = |z: Complex<f64>| 1e-12 * z.norm().max(1e-300);
-        let value_at = |z: Complex<f64>| evaluate(&coeffs, ComplexInterval::point(z));
-        let slope = derivative(&coeffs);
-        let Some(roots) = enclose_all(
-            coeffs.len() - 1,
-            &guesses,
-            value_at,
-            &|z| evaluate(&slope, z),
-            tight,
-        ) else {
+        let Some(roots) = enclose_all(coeffs.len() - 1, &guesses, |z| {
+            (Expansion::of(&coeffs, z), ())
+        }) else {
             return PointVerdict::Unknown;
         };
-        let mut verdict = PointVerdict::Holds;
-        for root in &roots {
-            let e = excess(root, self.zeta);
-            if e.hi < 0.0 {
-                return PointVerdict::Fails;
-            }
-            if e.lo < 0.0 {
-                verdict = PointVerdict::Unknown;
-            }
-        }
-        verdict
+        verdict(roots.iter().map(|(root, ..)| root), self.zeta)
     }
 }

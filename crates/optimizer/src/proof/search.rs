@@ -84,6 +84,11 @@ pub(crate) trait BoxTest {
     fn enclose(&mut self, cell: &Cell) -> Option<Enclosure>;
     /// The verdict at one point.
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict;
+    /// The variable (0 for δ, 1 for u) to split the box last enclosed
+    /// across, when the test knows better than the box's shape.
+    fn split_across(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// How a search ended.
@@ -151,7 +156,17 @@ impl<T: BoxTest> Search<'_, T> {
         if rd.max(ru) < MIN_RELATIVE_WIDTH {
             return Verdict::Undecided(cell);
         }
-        let halves = if rd >= ru {
+        let hint = self.test.split_across().or_else(|| {
+            enclosure
+                .as_ref()
+                .and_then(|e| most_variation(&cell, e, &open))
+        });
+        let across_delta = match hint {
+            Some(0) if rd >= MIN_RELATIVE_WIDTH => true,
+            Some(1) if ru >= MIN_RELATIVE_WIDTH => false,
+            _ => rd >= ru,
+        };
+        let halves = if across_delta {
             let m = cell.delta.mid();
             [
                 Cell {
@@ -214,4 +229,30 @@ impl<T: BoxTest> Search<'_, T> {
         }
         reduced.then_some(face)
     }
+}
+
+/// The variable (0 for δ, 1 for u) along which some open condition varies
+/// most across `cell`, to first order, relative to its enclosure's width:
+/// halving across it narrows that enclosure most. `None` where either
+/// variable has no width.
+fn most_variation(cell: &Cell, e: &Enclosure, open: &[usize]) -> Option<usize> {
+    let widths = [cell.delta.width(), cell.u.width()];
+    if widths.contains(&0.0) {
+        return None;
+    }
+    let variation = |k: usize| {
+        open.iter()
+            .map(|&j| {
+                let spread = e.ranges[j].width();
+                let along = e.gradients[j][k].mag() * widths[k];
+                if spread > 0.0 { along / spread } else { 0.0 }
+            })
+            .fold(0.0_f64, f64::max)
+    };
+    let (delta, u) = (variation(0), variation(1));
+    (delta.is_finite() && u.is_finite() && delta + u > 0.0).then_some(if delta >= u {
+        0
+    } else {
+        1
+    })
 }
