@@ -302,7 +302,7 @@ impl Region {
         match *self {
             Region::Sector { zeta } => {
                 let r = regions::sector_polynomial(&quartic.a, (1.0 - zeta * zeta).sqrt());
-                regions::routh_column(&r).iter().all(|&x| x > 0.0)
+                regions::routh_positive(&r)
             }
             _ => self.conditions(quartic).hold(),
         }

@@ -304,6 +304,47 @@ pub fn routh_column<T: Real>(c: &[T]) -> Vec<T> {
     column
 }
 
+/// Whether every entry of [`routh_column`] of `c` is positive (so, with
+/// `c[0] > 0`, whether the polynomial is Hurwitz), without allocating for
+/// degrees up to 8: the same entries, in the same arithmetic, stopping at
+/// the first that is not positive.
+pub fn routh_positive(c: &[f64]) -> bool {
+    const MOST: usize = 5;
+    if c.len() > 2 * MOST || c.is_empty() {
+        return routh_column(c).iter().all(|&x| x > 0.0);
+    }
+    let row = |offset: usize| {
+        let mut r = [0.0; MOST];
+        for (slot, &x) in r.iter_mut().zip(c.iter().skip(offset).step_by(2)) {
+            *slot = x;
+        }
+        r
+    };
+    let (mut upper, mut lower) = (row(0), row(1));
+    let (mut upper_len, mut lower_len) = (c.len().div_ceil(2), c.len() / 2);
+    // `> 0` is false for NaN too (a zero pivot's ratio).
+    let positive = |x: f64| x > 0.0;
+    if !positive(upper[0]) {
+        return false;
+    }
+    while lower_len > 0 {
+        let pivot = lower[0];
+        if !positive(pivot) {
+            return false;
+        }
+        let ratio = upper[0] / pivot;
+        let next_len = upper_len - 1;
+        let mut next = [0.0; MOST];
+        for (j, slot) in next[..next_len].iter_mut().enumerate() {
+            let below = if j + 1 < lower_len { lower[j + 1] } else { 0.0 };
+            *slot = upper[j + 1] - ratio * below;
+        }
+        (upper, upper_len) = (lower, lower_len);
+        (lower, lower_len) = (next, next_len);
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -323,6 +364,36 @@ mod tests {
             })
             .collect();
         Poly::from_roots(&roots).coeffs.try_into().unwrap()
+    }
+
+    proptest! {
+        #[test]
+        fn routh_positive_agrees_with_the_whole_column(
+            c in proptest::collection::vec(-3.0_f64..3.0, 1..=9),
+        ) {
+            let column = routh_column(&c);
+            prop_assert_eq!(routh_positive(&c), column.iter().all(|&x| x > 0.0));
+        }
+    }
+
+    #[test]
+    fn routh_positive_agrees_on_hurwitz_products_of_every_degree() {
+        // (λ + 1)(λ + 2)…: Hurwitz; with one factor (λ − 0.5): not.
+        for n in 1..=8 {
+            let stable = Poly::from_roots(
+                &(1..=n)
+                    .map(|k| Complex::new(-(k as f64), 0.0))
+                    .collect::<Vec<_>>(),
+            );
+            assert!(routh_positive(&stable.coeffs), "degree {n}");
+            let mut roots: Vec<Complex<f64>> =
+                (1..n).map(|k| Complex::new(-(k as f64), 0.0)).collect();
+            roots.push(Complex::new(0.5, 0.0));
+            assert!(
+                !routh_positive(&Poly::from_roots(&roots).coeffs),
+                "degree {n}"
+            );
+        }
     }
 
     fn min_damping(a: &[f64; 5]) -> f64 {
