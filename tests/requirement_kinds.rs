@@ -868,6 +868,40 @@ fn a_damping_front_is_the_brute_force_optimum() {
     assert_front_of(&[("damping", 0.003)]);
 }
 
+/// With almost no drag (CD = 10⁻⁷) the lateral quartic has a fast pair of
+/// roots (about ±318 rad/s in the load's units) beside the slow, lightly
+/// damped one. The fast pair moves far across a box in absolute terms but
+/// little beside its own distance from the others; judged against the slow
+/// pair's separation instead, the damping proof gave up on every box wider
+/// than 3·10⁻⁴ of the envelope and called the problem infeasible (found by
+/// review). Each front point is checked against the roots on a dense grid.
+#[test]
+fn a_fast_mode_does_not_stall_the_damping_proof_of_a_slow_one() {
+    let lateral = [("damping", 0.001)];
+    let label = format!("{} with cd = 1e-7", table(&lateral));
+    let case = Case::new(&lateral, LONGITUDINAL, &[("cd", "1e-7".to_owned())]);
+    let solution = optimal(&case, &label);
+    assert_eq!(solution.points.len(), FRONT_POINTS, "{label}");
+    assert_meets_everywhere(&case, &solution.points, &label);
+}
+
+/// The pitch mode of the shipped box is barely damped (ζ about 7·10⁻⁶ at
+/// worst) and its root moves mostly in frequency across a box. Its damping
+/// proof boxed the box's spread of p(z) first and rotated it by 1/p′ after,
+/// which mixed that motion into the real part (600 times too wide, found
+/// by review): no longitudinal damping requirement could be proven, even
+/// 10⁻⁹, and the problem was called infeasible. Each term is now rotated
+/// before it is scaled by its interval.
+#[test]
+fn a_barely_damped_pitch_mode_has_its_damping_proven() {
+    let longitudinal = [("damping", 1e-9)];
+    let label = format!("longitudinal {}", table(&longitudinal));
+    let case = Case::new(&[("hurwitz", 0.01)], &longitudinal, &[]);
+    let solution = optimal(&case, &label);
+    assert_eq!(solution.points.len(), FRONT_POINTS, "{label}");
+    assert_meets_everywhere(&case, &solution.points, &label);
+}
+
 /// Near the best worst-case damping ratio or decay rate any wheel reaches
 /// (0.00371 and 0.00302 1/s, as the diagnoses of unreachable ones say),
 /// the spins meeting the requirement form a narrow window that closes

@@ -217,6 +217,15 @@ impl Expansion {
         }
     }
 
+    /// The polynomials times the complex number `y` (the same roots).
+    pub fn rotated(&self, y: Complex<f64>) -> Expansion {
+        let mut e = *self;
+        for t in &mut e.terms[..e.len] {
+            *t = t.times_point(y);
+        }
+        e
+    }
+
     /// Adds `other` (about the same point) times the real interval `k`,
     /// term by term: `p + k q` for every `k` in it.
     pub fn add_scaled(&mut self, other: &Expansion, k: Interval) {
@@ -277,7 +286,10 @@ pub fn enclose_root(
     guess: Complex<f64>,
     radius: f64,
 ) -> Option<ComplexInterval> {
-    enclose_root_with(&Expansion::of(coeffs, guess), radius)
+    enclose_root_with(
+        &Expansion::of(coeffs, guess),
+        &ComplexInterval::around(guess, radius.max(f64::MIN_POSITIVE)),
+    )
 }
 
 /// [`enclose_root`] for a family of polynomials given by their expansion
@@ -287,11 +299,12 @@ pub fn enclose_root(
 /// size and whether the test succeeds.
 ///
 /// The rectangle's two half-widths grow separately, from the Newton step's
-/// own spread (and at least `radius`), towards where the operator points:
-/// a lightly damped root moves mostly along the imaginary axis, and a
-/// square as tall as that motion would be as wide, blurring the real part,
-/// which is what a damping ratio depends on.
-pub fn enclose_root_with(at_guess: &Expansion, radius: f64) -> Option<ComplexInterval> {
+/// own spread, towards where the operator points: a lightly damped root
+/// moves mostly along the imaginary axis, and a square as tall as that
+/// motion would be as wide, blurring the real part, which is what a damping
+/// ratio depends on. Every rectangle tried holds `least` (and the guess):
+/// a root known to lie in `least` is then the one root the result holds.
+pub fn enclose_root_with(at_guess: &Expansion, least: &ComplexInterval) -> Option<ComplexInterval> {
     let guess = at_guess.centre;
     // Krawczyk's operator about the expansion's centre on `lambda`, with
     // a bound on its contraction factor `|1 − Y p'(Λ)|`.
@@ -321,11 +334,10 @@ pub fn enclose_root_with(at_guess: &Expansion, radius: f64) -> Option<ComplexInt
         - at_guess
             .value()
             .times_point(Complex::new(1.0, 0.0) / slope_at_guess);
-    let least = radius.max(f64::MIN_POSITIVE);
-    let mut rx = (1.5 * reach(step.re, guess.re)).max(least);
-    let mut ry = (1.5 * reach(step.im, guess.im)).max(least);
+    let mut rx = 1.5 * reach(step.re, guess.re);
+    let mut ry = 1.5 * reach(step.im, guess.im);
     for _ in 0..8 {
-        let lambda = ComplexInterval::around_with(guess, rx, ry);
+        let lambda = ComplexInterval::around_with(guess, rx, ry).hull(least);
         let (k, factor) = krawczyk(at_guess, lambda)?;
         if k.inside(&lambda) {
             return Some(k);
@@ -465,7 +477,11 @@ mod tests {
             Interval::new(0.9, 1.1),
         ];
         let guess = Complex::new(-0.01, 1.0);
-        let b = enclose_root_with(&Expansion::of(&coeffs, guess), 1e-12).expect("an enclosure");
+        let b = enclose_root_with(
+            &Expansion::of(&coeffs, guess),
+            &ComplexInterval::around(guess, 1e-12),
+        )
+        .expect("an enclosure");
         for k in [0.9, 0.95, 1.0, 1.05, 1.1] {
             let im = (k - 1e-4_f64).sqrt();
             assert!(

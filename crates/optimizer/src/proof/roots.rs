@@ -61,21 +61,23 @@ fn approximate_roots(coeffs: &[Interval]) -> Option<Vec<Complex<f64>>> {
 
 /// One rectangle per root, pairwise disjoint with each other and with
 /// every conjugate, or `None`. `expand(z)` expands the polynomials about
-/// `z`; each root's rectangle comes with the expansion about its guess.
+/// `z`; each root's rectangle comes with the expansion about its guess, and
+/// holds `least(i, guess)` for the `i`-th guess.
 fn enclose_all<X>(
     degree: usize,
     guesses: &[Complex<f64>],
+    least: impl Fn(usize, Complex<f64>) -> ComplexInterval,
     expand: impl Fn(Complex<f64>) -> (Expansion, X),
 ) -> Option<Vec<(ComplexInterval, Expansion, X)>> {
     let mut boxes = Vec::with_capacity(guesses.len());
     let mut count = 0;
-    for &z in guesses {
+    for (i, &z) in guesses.iter().enumerate() {
         // A root within rounding of the real axis is taken as real: its
         // rectangle is symmetric about the axis, so its one root is real.
         let real = z.im.abs() <= 1e-9 * z.norm().max(f64::MIN_POSITIVE);
         let guess = if real { Complex::new(z.re, 0.0) } else { z };
         let (expansion, extra) = expand(guess);
-        let b = enclose_root_with(&expansion, tight(guess))?;
+        let b = enclose_root_with(&expansion, &least(i, guess))?;
         if !real && b.im.lo <= 0.0 {
             return None;
         }
@@ -100,14 +102,15 @@ fn enclose_all<X>(
     Some(boxes)
 }
 
-/// The largest first-order motion of the roots across a box, relative to
-/// their least separation, at which their enclosure over it is tried
-/// (none succeeded above 0.13 on the shipped example).
+/// The largest first-order motion of a root across a box, relative to its
+/// distance from the other roots and the mirror images, at which the
+/// enclosure over the box is tried (none succeeded above 0.13 on the
+/// shipped example).
 const MOST_MOTION: f64 = 0.15;
 
-/// The least half-width of a root's rectangle: a few thousand ulps of it.
-fn tight(z: Complex<f64>) -> f64 {
-    1e-12 * z.norm().max(1e-300)
+/// The least rectangle about a root's guess: a few thousand ulps wide.
+fn tight(_: usize, z: Complex<f64>) -> ComplexInterval {
+    ComplexInterval::around(z, 1e-12 * z.norm().max(1e-300))
 }
 
 pub(crate) struct RootTest<'a, S: QuarticSource> {
@@ -162,7 +165,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         ];
         let degree = centre.len() - 1;
         let guesses = approximate_roots(&centre)?;
-        let at_centre = enclose_all(degree, &guesses, |z| (Expansion::of(&centre, z), ()));
+        let at_centre = enclose_all(degree, &guesses, tight, |z| (Expansion::of(&centre, z), ()));
         // The search asks for the centre's verdict next when the box is
         // not proven.
         self.centre_verdict = Some((
@@ -172,10 +175,14 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
             }),
         ));
         let at_centre = at_centre?;
-        // How far each variable moves the roots across the box, to first
-        // order, `|dλ/dx_k| · (half-width)`: where the roots cannot be
-        // enclosed, or their margins not proven, the box is split across
-        // the variable that moves them most.
+        // How far each variable moves each root across the box, to first
+        // order, `|dλ/dx_k| · (half-width)`, relative to the root's distance
+        // from the others and from the mirror images of all (its own
+        // included): a root that moves across the box by a fair part of
+        // that distance cannot be enclosed over it (Krawczyk's contraction
+        // fails), and the box is split across the variable that moves
+        // some root most in those terms. (A fast mode's large motion means
+        // nothing beside a slow one's separation.)
         let horner = |c: &[Interval], z: Complex<f64>| {
             c.iter()
                 .fold(Complex::new(0.0, 0.0), |acc, x| acc * z + x.mid())
@@ -183,43 +190,55 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         let centre_slope: [Interval; 4] =
             std::array::from_fn(|i| centre[i] * Interval::point((4 - i) as f64));
         let mut motion = [0.0_f64; 2];
-        for &z in &guesses {
+        for (i, &z) in guesses.iter().enumerate() {
+            let separation = guesses
+                .iter()
+                .enumerate()
+                .flat_map(|(j, w)| {
+                    let other = (j != i).then(|| (z - w).norm());
+                    other.into_iter().chain([(z - w.conj()).norm()])
+                })
+                .filter(|&d| d > 0.0)
+                .fold(f64::INFINITY, f64::min);
             let slope = horner(&centre_slope, z).norm();
             for k in 0..2 {
                 let d = horner(&gradient_coeffs[k], z).norm() / slope;
-                motion[k] = motion[k].max(d * offsets[k].mag());
+                motion[k] = motion[k].max(d * offsets[k].mag() / separation);
             }
         }
         self.motion = Some(motion);
-        // Roots that move across the box by more than a fair part of
-        // their distance from each other (or from their mirror images)
-        // cannot be enclosed over it: Krawczyk's contraction fails.
-        let separation = guesses
-            .iter()
-            .enumerate()
-            .flat_map(|(i, a)| {
-                guesses[..i]
-                    .iter()
-                    .flat_map(move |b| [(a - b).norm(), (a - b.conj()).norm()])
-                    .chain([2.0 * a.im.abs()].into_iter().filter(|&d| d > 0.0))
-            })
-            .fold(f64::INFINITY, f64::min);
-        if motion[0] + motion[1] > MOST_MOTION * separation {
+        if motion[0] + motion[1] > MOST_MOTION {
             return None;
         }
         // The box's polynomials about z by the mean-value form in (δ, u),
         // term by term: p(z + h; c) + Σ (∂p/∂x_k)(z + h) (x_k − c_k); and
-        // the ∂p/∂x_k themselves.
+        // the ∂p/∂x_k themselves. All are first multiplied by Y = 1/p'(z; c)
+        // (the same roots): rotated before each is scaled by its interval
+        // offset, a term's rectangle follows the root's own motion, where
+        // rotating the sum's rectangle afterwards would mix the root's
+        // motion in frequency into its real part.
         let expand = |z: Complex<f64>| {
-            let gradients = gradient_coeffs.each_ref().map(|g| Expansion::of(g, z));
-            let mut e = Expansion::of(&centre, z);
+            let at_centre = Expansion::of(&centre, z);
+            let y = Complex::new(1.0, 0.0) / at_centre.slope_at_centre().mid();
+            let y = if y.norm().is_finite() && y.norm() > 0.0 {
+                y
+            } else {
+                Complex::new(1.0, 0.0)
+            };
+            let gradients = gradient_coeffs
+                .each_ref()
+                .map(|g| Expansion::of(g, z).rotated(y));
+            let mut e = at_centre.rotated(y);
             for (g, &offset) in gradients.iter().zip(&offsets) {
                 e.add_scaled(g, offset);
             }
             (e, gradients)
         };
         let guesses: Vec<Complex<f64>> = at_centre.iter().map(|(b, ..)| b.mid()).collect();
-        let over_box = enclose_all(degree, &guesses, expand)?;
+        // Each rectangle over the box holds the centre's rectangle of the
+        // same index, so the one root of the centre's quartic that it holds
+        // is that one, whose value the mean-value form starts from below.
+        let over_box = enclose_all(degree, &guesses, |i, _| at_centre[i].0, expand)?;
         let mut e = Enclosure::new(0);
         for ((root, family, gradients), (point, ..)) in over_box.iter().zip(&at_centre) {
             // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
@@ -250,7 +269,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         let Some(guesses) = approximate_roots(&coeffs) else {
             return PointVerdict::Unknown;
         };
-        let Some(roots) = enclose_all(coeffs.len() - 1, &guesses, |z| {
+        let Some(roots) = enclose_all(coeffs.len() - 1, &guesses, tight, |z| {
             (Expansion::of(&coeffs, z), ())
         }) else {
             return PointVerdict::Unknown;
