@@ -885,16 +885,18 @@ fn a_fast_mode_does_not_stall_the_damping_proof_of_a_slow_one() {
     assert_meets_everywhere(&case, &solution.points, &label);
 }
 
-/// The pitch mode of the shipped box is barely damped (ζ about 7·10⁻⁶ at
-/// worst) and its root moves mostly in frequency across a box. Its damping
-/// proof boxed the box's spread of p(z) first and rotated it by 1/p′ after,
-/// which mixed that motion into the real part (600 times too wide, found
-/// by review): no longitudinal damping requirement could be proven, even
-/// 10⁻⁹, and the problem was called infeasible. Each term is now rotated
-/// before it is scaled by its interval.
+/// The pitch mode of the shipped box is barely damped (ζ about 6·10⁻⁶ at
+/// worst for these wheels) and its root moves mostly in frequency across a
+/// box. Its damping proof boxed the box's spread of p(z) first and rotated
+/// it by 1/p′ after, which mixed that motion into the real part (600 times
+/// too wide, found by review): no longitudinal damping requirement could be
+/// proven, even 10⁻⁹. Then, with that fixed, a requirement of 5·10⁻⁶ still
+/// took more boxes than a proof may use, because boxes were split across
+/// the variable that moved the roots most rather than the one its open
+/// margin varied along: the problem was called infeasible (second review).
 #[test]
 fn a_barely_damped_pitch_mode_has_its_damping_proven() {
-    let longitudinal = [("damping", 1e-9)];
+    let longitudinal = [("damping", 5e-6)];
     let label = format!("longitudinal {}", table(&longitudinal));
     let case = Case::new(&[("hurwitz", 0.01)], &longitudinal, &[]);
     let solution = optimal(&case, &label);

@@ -29,8 +29,9 @@
 //! A box that is proven is done; a condition below zero at a box's centre
 //! (certainly, in interval arithmetic) refutes the requirement there;
 //! otherwise the box is reduced to a face where every open quantity is
-//! monotone, or halved across its wider side (relative to the envelope)
-//! or, for the roots, across the variable that moves them most.
+//! monotone, or halved across the variable its open conditions vary most
+//! along (or, for roots that could not be enclosed, the one that moves
+//! them most; else its wider side relative to the envelope).
 //! A box budget, and a floor on box widths, end a proof that can neither
 //! succeed nor fail — a margin within rounding of its requirement — as
 //! undecided; an undecided design is never reported as meeting its

@@ -85,7 +85,8 @@ pub(crate) trait BoxTest {
     /// The verdict at one point.
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict;
     /// The variable (0 for δ, 1 for u) to split the box last enclosed
-    /// across, when the test knows better than the box's shape.
+    /// across where its enclosure failed, or where its open conditions do
+    /// not say, when the test knows better than the box's shape.
     fn split_across(&self) -> Option<usize> {
         None
     }
@@ -156,11 +157,12 @@ impl<T: BoxTest> Search<'_, T> {
         if rd.max(ru) < MIN_RELATIVE_WIDTH {
             return Verdict::Undecided(cell);
         }
-        let hint = self.test.split_across().or_else(|| {
-            enclosure
-                .as_ref()
-                .and_then(|e| most_variation(&cell, e, &open))
-        });
+        // Where the box was enclosed, the open conditions say which way
+        // to split; where it could not be, the test may.
+        let hint = match &enclosure {
+            Some(e) => most_variation(&cell, e, &open).or_else(|| self.test.split_across()),
+            None => self.test.split_across(),
+        };
         let across_delta = match hint {
             Some(0) if rd >= MIN_RELATIVE_WIDTH => true,
             Some(1) if ru >= MIN_RELATIVE_WIDTH => false,
