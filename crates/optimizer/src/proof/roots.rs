@@ -18,9 +18,10 @@
 //! Every polynomial is evaluated on a rectangle through its expansion about
 //! the root's approximation ([`Expansion`]), the mean-value form in
 //! `(δ, u)` applied term by term, so that the near cancellation of the
-//! terms of `p'` at a lightly damped root does not widen the result. The
-//! box is split across the variable that moves the roots most; where they
-//! move across it by a fair part of their separation no enclosure is tried.
+//! terms of `p'` at a lightly damped root does not widen the result. Where
+//! a root moves across a box by a fair part of its distance from the
+//! others no enclosure is tried, and such a box is split across the
+//! variable that moves the roots most in those terms.
 
 use stability::Complex;
 use stability::complex_interval::{ComplexInterval, Expansion, enclose_root_with};
@@ -118,7 +119,7 @@ pub(crate) struct RootTest<'a, S: QuarticSource> {
     /// The least damping ratio.
     pub zeta: f64,
     /// The roots' first-order motion across the last box enclosed, by
-    /// variable.
+    /// variable, each root's relative to its distance from the others.
     pub motion: Option<[f64; 2]>,
     /// The verdict at the centre of the last box enclosed, by its bits.
     pub centre_verdict: Option<((u64, u64), PointVerdict)>,
