@@ -46,11 +46,7 @@ impl ComplexInterval {
 
     /// The square `|re − z.re| ≤ r`, `|im − z.im| ≤ r`.
     pub fn around(z: Complex<f64>, r: f64) -> Self {
-        let side = |c: f64| Interval::new((c - r).min(c), (c + r).max(c));
-        ComplexInterval {
-            re: side(z.re),
-            im: side(z.im),
-        }
+        ComplexInterval::around_with(z, r, r)
     }
 
     /// The rectangle `|re − z.re| ≤ rx`, `|im − z.im| ≤ ry`.
@@ -236,11 +232,6 @@ impl Expansion {
         }
     }
 
-    /// The point expanded about.
-    pub fn centre(&self) -> Complex<f64> {
-        self.centre
-    }
-
     /// `p(z)`.
     pub fn value(&self) -> ComplexInterval {
         self.terms[0]
@@ -306,39 +297,29 @@ pub fn enclose_root(
 /// a root known to lie in `least` is then the one root the result holds.
 pub fn enclose_root_with(at_guess: &Expansion, least: &ComplexInterval) -> Option<ComplexInterval> {
     let guess = at_guess.centre;
-    // Krawczyk's operator about the expansion's centre on `lambda`, with
-    // a bound on its contraction factor `|1 − Y p'(Λ)|`.
-    let krawczyk = |e: &Expansion, lambda: ComplexInterval| {
-        let slope_at_z = e.slope_at_centre().mid();
-        if slope_at_z.norm() == 0.0 || !slope_at_z.norm().is_finite() {
-            return None;
-        }
-        let point = ComplexInterval::point(e.centre);
-        let y = Complex::new(1.0, 0.0) / slope_at_z;
-        let one = ComplexInterval::real(Interval::point(1.0));
-        let contraction = one - e.slope_over(lambda).times_point(y);
-        let factor = contraction.re.mag() + contraction.im.mag();
-        Some((
-            point - e.value().times_point(y) + contraction * (lambda - point),
-            factor,
-        ))
-    };
-    let reach = |i: Interval, c: f64| (i.lo - c).abs().max((i.hi - c).abs());
-    // The first rectangle: the Newton step's own spread, `z − Y p(z)` over
-    // the family, with room to spare.
     let slope_at_guess = at_guess.slope_at_centre().mid();
     if slope_at_guess.norm() == 0.0 || !slope_at_guess.norm().is_finite() {
         return None;
     }
-    let step = ComplexInterval::point(guess)
-        - at_guess
-            .value()
-            .times_point(Complex::new(1.0, 0.0) / slope_at_guess);
+    let y = Complex::new(1.0, 0.0) / slope_at_guess;
+    let point = ComplexInterval::point(guess);
+    let one = ComplexInterval::real(Interval::point(1.0));
+    // The Newton step `z − Y p(z)` over the family: Krawczyk's operator
+    // starts from it, and its spread sizes the first rectangle.
+    let step = point - at_guess.value().times_point(y);
+    // Krawczyk's operator on `lambda`, with a bound on its contraction
+    // factor `|1 − Y p'(Λ)|`.
+    let krawczyk = |lambda: ComplexInterval| {
+        let contraction = one - at_guess.slope_over(lambda).times_point(y);
+        let factor = contraction.re.mag() + contraction.im.mag();
+        (step + contraction * (lambda - point), factor)
+    };
+    let reach = |i: Interval, c: f64| (i.lo - c).abs().max((i.hi - c).abs());
     let mut rx = 1.5 * reach(step.re, guess.re);
     let mut ry = 1.5 * reach(step.im, guess.im);
     for _ in 0..8 {
         let lambda = ComplexInterval::around_with(guess, rx, ry).hull(least);
-        let (k, factor) = krawczyk(at_guess, lambda)?;
+        let (k, factor) = krawczyk(lambda);
         if k.inside(&lambda) {
             return Some(k);
         }

@@ -188,10 +188,8 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
             c.iter()
                 .fold(Complex::new(0.0, 0.0), |acc, x| acc * z + x.mid())
         };
-        let centre_slope: [Interval; 4] =
-            std::array::from_fn(|i| centre[i] * Interval::point((4 - i) as f64));
         let mut motion = [0.0_f64; 2];
-        for (i, &z) in guesses.iter().enumerate() {
+        for (i, (&z, (_, expansion, ()))) in guesses.iter().zip(&at_centre).enumerate() {
             let separation = guesses
                 .iter()
                 .enumerate()
@@ -201,7 +199,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
                 })
                 .filter(|&d| d > 0.0)
                 .fold(f64::INFINITY, f64::min);
-            let slope = horner(&centre_slope, z).norm();
+            let slope = expansion.slope_at_centre().mid().norm();
             for k in 0..2 {
                 let d = horner(&gradient_coeffs[k], z).norm() / slope;
                 motion[k] = motion[k].max(d * offsets[k].mag() / separation);
