@@ -904,6 +904,50 @@ fn a_barely_damped_pitch_mode_has_its_damping_proven() {
     assert_meets_everywhere(&case, &solution.points, &label);
 }
 
+/// A strongly damped sway (CYβ = −40) on a wide envelope: across it the
+/// lateral pair of every design turns from complex into two real roots,
+/// where no rectangle isolates either root. Every such proof used to end
+/// undecided, and the problem was called infeasible (first review); a disc
+/// about the real axis now holds the pair.
+#[test]
+fn a_pair_of_roots_turning_real_inside_the_envelope_has_its_damping_proven() {
+    let lateral = [("damping", 0.27)];
+    let label = format!("overdamped sway, lateral {}", table(&lateral));
+    let case = Case::new(
+        &lateral,
+        LONGITUDINAL,
+        &[
+            ("cy_beta", "-40.0".to_owned()),
+            ("drag_to_weight", "[0.0964, 0.482]".to_owned()),
+            ("cable_length", "[384.0, 1921.0]".to_owned()),
+        ],
+    );
+    let solution = optimal(&case, &label);
+    assert_meets_everywhere(&case, &solution.points, &label);
+    // The case is what it claims: for every design the count of real
+    // lateral roots changes across the envelope.
+    let at = Grid::new(&case.problem, SEARCH_GRID).stations;
+    for p in &solution.points {
+        let mass = case.problem.system.mass(&p.wheel);
+        let real_roots: Vec<usize> = at
+            .iter()
+            .map(|s| {
+                let r = roots(&quartic(Mode::Lateral, &mass, s));
+                r.iter().filter(|z| z.im.abs() <= 1e-9 * z.norm()).count()
+            })
+            .collect();
+        let (fewest, most) = (
+            real_roots.iter().min().unwrap(),
+            real_roots.iter().max().unwrap(),
+        );
+        assert!(
+            fewest < most,
+            "{label}: {:?} has {fewest} real roots everywhere",
+            p.wheel
+        );
+    }
+}
+
 /// Near the best worst-case damping ratio or decay rate any wheel reaches
 /// (0.00371 and 0.00302 1/s, as the diagnoses of unreachable ones say),
 /// the spins meeting the requirement form a narrow window that closes

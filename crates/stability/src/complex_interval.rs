@@ -242,6 +242,40 @@ impl Expansion {
         self.terms[1]
     }
 
+    /// Whether every polynomial of the family has exactly `k` roots,
+    /// counted with multiplicity, in the open disc `|λ − centre| < r`:
+    /// Pellet's test, `|t_k| r^k > Σ_{j≠k} |t_j| r^j` for the Taylor
+    /// coefficients `t_j` about the centre. On the circle the term
+    /// `t_k h^k` then outweighs all the others, so by Rouché's theorem the
+    /// polynomial has as many roots inside as that term: `k`, at the centre.
+    /// Unlike Krawczyk's test this holds a cluster of roots (a double root,
+    /// a pair about to split) in one disc.
+    pub fn holds_roots_within(&self, k: usize, r: f64) -> bool {
+        if k >= self.len || !(r > 0.0 && r.is_finite()) {
+            return false;
+        }
+        let radius = Interval::point(r);
+        let mut power = Interval::point(1.0);
+        let mut own = Interval::point(0.0);
+        let mut others = Interval::point(0.0);
+        for (j, term) in self.terms[..self.len].iter().enumerate() {
+            let size = term.norm_squared().sqrt() * power;
+            if j == k {
+                own = size;
+            } else {
+                others = others + size;
+            }
+            power = power * radius;
+        }
+        own.lo > others.hi
+    }
+
+    /// The polynomials' Taylor coefficients about the centre, lowest order
+    /// first.
+    pub fn terms(&self) -> &[ComplexInterval] {
+        &self.terms[..self.len]
+    }
+
     /// `p(Λ)` for a rectangle `Λ` holding the centre.
     pub fn value_over(&self, lambda: ComplexInterval) -> ComplexInterval {
         let h = lambda - ComplexInterval::point(self.centre);
@@ -397,6 +431,73 @@ mod tests {
             .coeffs;
         let coeffs: Vec<Interval> = p.iter().map(|&c| Interval::point(c)).collect();
         assert!(enclose_root(&coeffs, Complex::new(-1.0, 0.0), 1e-6).is_none());
+    }
+
+    #[test]
+    fn one_disc_holds_a_pair_of_roots_that_turns_from_complex_to_real() {
+        // (λ² + 2λ + k)(λ² + λ + 4), k ∈ [0.999, 1.001]: two real roots near
+        // −1 for k < 1, a double root at k = 1, a complex pair above.
+        let quadratic = |k: f64| Poly::new(vec![1.0, 2.0, k]).mul(&Poly::new(vec![1.0, 1.0, 4.0]));
+        let (lo, hi) = (quadratic(0.999).coeffs, quadratic(1.001).coeffs);
+        let coeffs: Vec<Interval> = lo
+            .iter()
+            .zip(&hi)
+            .map(|(&a, &b)| Interval::new(a.min(b), a.max(b)))
+            .collect();
+        let about = Expansion::of(&coeffs, Complex::new(-1.0, 0.0));
+        // The pair lies within √0.001 ≈ 0.032 of −1, the other roots
+        // −0.5 ± j 1.94 far outside.
+        assert!(about.holds_roots_within(2, 0.1));
+        assert!(about.holds_roots_within(2, 0.5));
+        // Too small a disc, or the count of one root, is never claimed.
+        assert!(!about.holds_roots_within(2, 0.01));
+        assert!(!about.holds_roots_within(1, 0.1));
+        assert!(!about.holds_roots_within(3, 0.1));
+        // Krawczyk cannot isolate either root of the pair.
+        assert!(enclose_root(&coeffs, Complex::new(-1.0, 0.0), 0.05).is_none());
+    }
+
+    proptest::proptest! {
+        /// Whenever Pellet's test claims `k` roots in a disc, the disc
+        /// holds exactly `k` of the roots the polynomial was built from.
+        #[test]
+        fn pellet_claims_only_the_true_count(
+            pairs in proptest::collection::vec((-3.0..-0.01_f64, 0.0..3.0_f64), 2),
+            real in proptest::bool::ANY,
+            pick in 0usize..4,
+            offset in (-0.5..0.5_f64, -0.5..0.5_f64),
+            log_radius in -4.0..1.0_f64,
+            k in 0usize..5,
+        ) {
+            // Two conjugate pairs, or (`real`) the first pair as two real roots.
+            let mut roots = Vec::new();
+            for (i, &(re, im)) in pairs.iter().enumerate() {
+                if real && i == 0 {
+                    roots.push(Complex::new(re, 0.0));
+                    roots.push(Complex::new(re - im, 0.0));
+                } else {
+                    roots.push(Complex::new(re, im));
+                    roots.push(Complex::new(re, -im));
+                }
+            }
+            let p = Poly::from_roots(&roots).coeffs;
+            // The exact polynomial lies within a few ulps of the rounded
+            // coefficients of ∏(λ + |rᵢ|).
+            let absolute: Vec<Complex<f64>> =
+                roots.iter().map(|r| Complex::new(-r.norm(), 0.0)).collect();
+            let scale = Poly::from_roots(&absolute).coeffs;
+            let coeffs: Vec<Interval> = p
+                .iter()
+                .zip(&scale)
+                .map(|(&c, &s)| Interval::new(c - 1e-12 * s, c + 1e-12 * s))
+                .collect();
+            let centre = roots[pick] + Complex::new(offset.0, offset.1);
+            let r = 10f64.powf(log_radius);
+            if Expansion::of(&coeffs, centre).holds_roots_within(k, r) {
+                let inside = roots.iter().filter(|z| (*z - centre).norm() < r).count();
+                proptest::prop_assert_eq!(inside, k, "roots {:?}, disc {} r {}", roots, centre, r);
+            }
+        }
     }
 
     #[test]

@@ -46,18 +46,16 @@ fn slope(root: &ComplexInterval) -> (Interval, Interval) {
     (-(y.square()) / r3, x * y / r3)
 }
 
-/// The roots of a quartic with Im ≥ 0 (one of each conjugate pair), from
-/// its midpoint coefficients.
+/// All roots of a quartic, from its midpoint coefficients.
 fn approximate_roots(coeffs: &[Interval]) -> Option<Vec<Complex<f64>>> {
     let mid: Vec<f64> = coeffs.iter().map(|c| c.mid()).collect();
     let roots = stability::try_roots(&mid).ok()?;
-    Some(
-        roots
-            .into_iter()
-            .map(|r| r.value)
-            .filter(|z| z.im >= 0.0)
-            .collect(),
-    )
+    Some(roots.into_iter().map(|r| r.value).collect())
+}
+
+/// One root of each conjugate pair (those with Im ≥ 0), and the real ones.
+fn upper_half(roots: &[Complex<f64>]) -> Vec<Complex<f64>> {
+    roots.iter().copied().filter(|z| z.im >= 0.0).collect()
 }
 
 /// One rectangle per root, pairwise disjoint with each other and with
@@ -103,6 +101,195 @@ fn enclose_all<X>(
     Some(boxes)
 }
 
+/// Two roots held together in one disc: where a complex pair turns into
+/// two real roots (a double real root between), or where two complex pairs
+/// meet, no rectangle isolates either root, but a disc holds both. A disc
+/// about the real axis holds a pair with its mirror images; a disc above it
+/// holds two complex roots, and its mirror image their conjugates.
+#[derive(Debug, Clone, Copy)]
+struct Pair {
+    centre: Complex<f64>,
+    radius: f64,
+}
+
+impl Pair {
+    /// Roots the disc and its mirror image hold between them.
+    fn held(&self) -> usize {
+        if self.centre.im == 0.0 { 2 } else { 4 }
+    }
+
+    /// The smallest rectangle holding the disc.
+    fn bounds(&self) -> ComplexInterval {
+        ComplexInterval::around(self.centre, self.radius)
+    }
+
+    /// The damping ratio's excess over `zeta` in the disc. Seen from the
+    /// origin the disc spans the angles within `α = arcsin(r/|c|)` of its
+    /// centre's, whose damping ratio is `cos θ`; every point's is at least
+    /// `cos(θ + α) = cos θ √(1 − r²/|c|²) − sin θ · r/|c|` while that is
+    /// positive (`θ + α < π/2`; beyond, the bound says nothing).
+    fn excess(&self, zeta: f64) -> Interval {
+        let unknown = Interval::new(-1.0, 1.0) - Interval::point(zeta);
+        let c = ComplexInterval::point(self.centre);
+        let modulus = c.norm_squared().sqrt();
+        let q = Interval::point(self.radius) / modulus;
+        if q.hi.is_nan() || q.hi >= 1.0 {
+            return unknown;
+        }
+        let cos = -c.re / modulus;
+        let sin = c.im.square().sqrt() / modulus;
+        let least = cos * (Interval::point(1.0) - q.square()).sqrt() - sin * q;
+        if least.lo.is_nan() || least.lo <= 0.0 {
+            return unknown;
+        }
+        let least = (least - Interval::point(zeta)).lo;
+        let most = (Interval::point(1.0) - Interval::point(zeta)).hi;
+        Interval::new(least, most.max(least))
+    }
+}
+
+/// A pair of the centre's roots that one disc may hold: the disc's centre
+/// (on the real axis or above it), the largest radius that keeps it clear
+/// of the other roots, and the roots left to rectangles (one of each
+/// conjugate pair).
+struct PairGuess {
+    centre: Complex<f64>,
+    most: f64,
+    singles: Vec<Complex<f64>>,
+}
+
+/// How close two roots must be, relative to their distance from the
+/// others, to be tried as a pair.
+const PAIR_SPREAD: f64 = 0.3;
+
+/// The pairs of roots close to each other compared with their distance
+/// from the rest, closest first.
+fn pair_guesses(roots: &[Complex<f64>]) -> Vec<PairGuess> {
+    let mut found: Vec<(f64, PairGuess)> = Vec::new();
+    for i in 0..roots.len() {
+        for j in (i + 1)..roots.len() {
+            let mean = 0.5 * (roots[i] + roots[j]);
+            let reach = |c: Complex<f64>| (roots[i] - c).norm().max((roots[j] - c).norm());
+            // A pair that reaches across the real axis is held with its
+            // mirror image, about the axis; one below it, by its mirror.
+            let about_axis = mean.im.abs() <= reach(mean);
+            if !about_axis && mean.im < 0.0 {
+                continue;
+            }
+            let centre = if about_axis {
+                Complex::new(mean.re, 0.0)
+            } else {
+                mean
+            };
+            if centre.re >= 0.0 {
+                continue;
+            }
+            let spread = reach(centre);
+            let mut others: Vec<Complex<f64>> = (0..roots.len())
+                .filter(|&k| k != i && k != j)
+                .map(|k| roots[k])
+                .collect();
+            let distance = others
+                .iter()
+                .map(|w| (w - centre).norm())
+                .fold(f64::INFINITY, f64::min);
+            if spread.is_nan() || spread >= PAIR_SPREAD * distance {
+                continue;
+            }
+            // Above the axis, the two roots nearest the mirror image are
+            // the conjugates, which the mirror disc holds.
+            if !about_axis {
+                let mirror = centre.conj();
+                others.sort_by(|a, b| (a - mirror).norm().total_cmp(&(b - mirror).norm()));
+                others.drain(..2.min(others.len()));
+            }
+            // The rest as `enclose_all` takes them: a complex pair by its
+            // upper root, a real root as it is.
+            let singles = others
+                .iter()
+                .filter(|w| w.im >= 0.0)
+                .map(|w| Complex::new(w.re, w.im.abs()))
+                .collect();
+            let most = (0.5 * distance).min(centre.norm());
+            // A disc holding both is wider than the pair's reach.
+            if spread >= most {
+                continue;
+            }
+            found.push((
+                spread / distance,
+                PairGuess {
+                    centre,
+                    most,
+                    singles,
+                },
+            ));
+        }
+    }
+    found.sort_by(|a, b| a.0.total_cmp(&b.0));
+    found.into_iter().map(|(_, guess)| guess).collect()
+}
+
+/// The radius of a disc about the expansion's centre holding exactly two
+/// roots of every polynomial of the family, at most `most`.
+fn pair_radius(expansion: &Expansion, most: f64) -> Option<f64> {
+    let terms = expansion.terms();
+    if terms.len() < 3 {
+        return None;
+    }
+    let size = |k: usize| terms[k].norm_squared().sqrt();
+    let (a0, a1, a2) = (size(0).hi, size(1).hi, size(2).lo);
+    if a2.is_nan() || a2 <= 0.0 {
+        return None;
+    }
+    // The pair's own reach, from its quadratic `a2 h² + a1 h + a0`, is
+    // where the test can first succeed.
+    let mut r = (2.0 * (a1 / a2).max((a0 / a2).sqrt())).max(1e-3 * most);
+    while r < most {
+        if expansion.holds_roots_within(2, r) {
+            return Some(r);
+        }
+        r *= 1.5;
+    }
+    None
+}
+
+/// One pair in a disc (with its mirror image) and the other roots in
+/// rectangles, all disjoint, or `None`. `least` and `expand` are as for
+/// [`enclose_all`], whose rectangles are the second part.
+#[allow(clippy::type_complexity)]
+fn enclose_with_pair<X>(
+    degree: usize,
+    guess: &PairGuess,
+    least: impl Fn(usize, Complex<f64>) -> ComplexInterval,
+    expand: impl Fn(Complex<f64>) -> (Expansion, X),
+) -> Option<(Pair, Vec<(ComplexInterval, Expansion, X)>)> {
+    let (about, _) = expand(guess.centre);
+    let pair = Pair {
+        centre: guess.centre,
+        radius: pair_radius(&about, guess.most)?,
+    };
+    let disc = pair.bounds();
+    let mirror = ComplexInterval {
+        re: disc.re,
+        im: -disc.im,
+    };
+    if pair.held() == 4 && !disc.disjoint(&mirror) {
+        return None;
+    }
+    let singles = enclose_all(
+        degree.checked_sub(pair.held())?,
+        &guess.singles,
+        least,
+        expand,
+    )?;
+    // A single's rectangle clear of both discs' is clear of them, and so
+    // is its mirror image.
+    singles
+        .iter()
+        .all(|(b, ..)| b.disjoint(&disc) && b.disjoint(&mirror))
+        .then_some((pair, singles))
+}
+
 /// The largest first-order motion of a root across a box, relative to its
 /// distance from the other roots and the mirror images, at which the
 /// enclosure over the box is tried (none succeeded above 0.13 on the
@@ -125,8 +312,13 @@ pub(crate) struct RootTest<'a, S: QuarticSource> {
     pub centre_verdict: Option<((u64, u64), PointVerdict)>,
 }
 
-/// The verdict on rectangles holding all of a quartic's roots.
-fn verdict<'r>(roots: impl Iterator<Item = &'r ComplexInterval>, zeta: f64) -> PointVerdict {
+/// The verdict on rectangles holding all of a quartic's roots, and on a
+/// disc holding two of them.
+fn verdict<'r>(
+    roots: impl Iterator<Item = &'r ComplexInterval>,
+    pair: Option<&Pair>,
+    zeta: f64,
+) -> PointVerdict {
     let mut verdict = PointVerdict::Holds;
     for root in roots {
         let e = excess(root, zeta);
@@ -137,42 +329,105 @@ fn verdict<'r>(roots: impl Iterator<Item = &'r ComplexInterval>, zeta: f64) -> P
             verdict = PointVerdict::Unknown;
         }
     }
+    // A disc's bound is a lower bound only: it never refutes.
+    if let Some(pair) = pair
+        && pair.excess(zeta).lo < 0.0
+    {
+        verdict = PointVerdict::Unknown;
+    }
     verdict
 }
 
-impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
-    fn split_across(&self) -> Option<usize> {
-        let [delta, u] = self.motion?;
-        Some(if delta >= u { 0 } else { 1 })
+/// One rectangle per root over a box, with the polynomial family expanded
+/// about the root's guess and the expansions of its gradient in `(δ, u)`.
+type BoxRoots = Vec<(ComplexInterval, Expansion, [Expansion; 2])>;
+
+/// The quartic over a box: at its centre, with its gradient over the box,
+/// and each variable's offset from the centre.
+struct BoxQuartic {
+    centre: [Interval; 5],
+    gradients: [[Interval; 5]; 2],
+    offsets: [Interval; 2],
+}
+
+impl BoxQuartic {
+    /// The box's polynomials about `z` by the mean-value form in (δ, u),
+    /// term by term: p(z + h; c) + Σ (∂p/∂x_k)(z + h) (x_k − c_k); and
+    /// the ∂p/∂x_k themselves. All are first multiplied by Y = 1/p'(z; c)
+    /// (the same roots): rotated before each is scaled by its interval
+    /// offset, a term's rectangle follows the root's own motion, where
+    /// rotating the sum's rectangle afterwards would mix the root's
+    /// motion in frequency into its real part.
+    fn expand(&self, z: Complex<f64>) -> (Expansion, [Expansion; 2]) {
+        let at_centre = Expansion::of(&self.centre, z);
+        let y = Complex::new(1.0, 0.0) / at_centre.slope_at_centre().mid();
+        let y = if y.norm().is_finite() && y.norm() > 0.0 {
+            y
+        } else {
+            Complex::new(1.0, 0.0)
+        };
+        let gradients = self
+            .gradients
+            .each_ref()
+            .map(|g| Expansion::of(g, z).rotated(y));
+        let mut e = at_centre.rotated(y);
+        for (g, &offset) in gradients.iter().zip(&self.offsets) {
+            e.add_scaled(g, offset);
+        }
+        (e, gradients)
     }
 
-    fn enclose(&mut self, cell: &Cell) -> Option<Enclosure> {
-        self.motion = None;
-        self.centre_verdict = None;
-        let (cd, cu) = cell.centre();
-        let centre = self
-            .source
-            .quartic(Interval::point(cd), Interval::point(cu))
-            .a;
-        let over = self
-            .source
-            .quartic(cell.delta, Dual::<2>::variable(1, cell.u))
-            .a;
-        let gradient_coeffs: [[Interval; 5]; 2] =
-            std::array::from_fn(|k| over.map(|c| c.gradient[k]));
-        let offsets = [
-            cell.delta - Interval::point(cd),
-            cell.u - Interval::point(cu),
-        ];
-        let degree = centre.len() - 1;
-        let guesses = approximate_roots(&centre)?;
-        let at_centre = enclose_all(degree, &guesses, tight, |z| (Expansion::of(&centre, z), ()));
+    /// The centre's polynomial about `z`.
+    fn at_centre(&self, z: Complex<f64>) -> (Expansion, ()) {
+        (Expansion::of(&self.centre, z), ())
+    }
+
+    /// Each root's damping excess over the box and its gradient: `over_box`
+    /// are the rectangles over the box, `at_centre` the centre's, of the
+    /// same roots in the same order.
+    fn push_excesses(
+        &self,
+        e: &mut Enclosure,
+        over_box: &BoxRoots,
+        at_centre: &[(ComplexInterval, Expansion, ())],
+        zeta: f64,
+    ) {
+        for ((root, family, gradients), (point, ..)) in over_box.iter().zip(at_centre) {
+            // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
+            let inverse_slope = family.slope_over(*root).recip();
+            let (dx, dy) = slope(root);
+            let gradient: [Interval; 2] = std::array::from_fn(|k| {
+                let d = -(gradients[k].value_over(*root) * inverse_slope);
+                dx * d.re + dy * d.im
+            });
+            let natural = excess(root, zeta);
+            let mean_value =
+                excess(point, zeta) + gradient[0] * self.offsets[0] + gradient[1] * self.offsets[1];
+            e.push(natural.intersect(mean_value).unwrap_or(natural), gradient);
+        }
+    }
+}
+
+impl<S: QuarticSource> RootTest<'_, S> {
+    /// The box with every root in its own rectangle.
+    fn enclose_singly(
+        &mut self,
+        cell: &Cell,
+        quartic: &BoxQuartic,
+        guesses: &[Complex<f64>],
+    ) -> Option<Enclosure> {
+        let degree = quartic.centre.len() - 1;
+        let at_centre = enclose_all(degree, guesses, tight, |z| quartic.at_centre(z));
         // The search asks for the centre's verdict next when the box is
         // not proven.
+        let centre_bits = {
+            let (cd, cu) = cell.centre();
+            (cd.to_bits(), cu.to_bits())
+        };
         self.centre_verdict = Some((
-            (cd.to_bits(), cu.to_bits()),
+            centre_bits,
             at_centre.as_ref().map_or(PointVerdict::Unknown, |roots| {
-                verdict(roots.iter().map(|(root, ..)| root), self.zeta)
+                verdict(roots.iter().map(|(root, ..)| root), None, self.zeta)
             }),
         ));
         let at_centre = at_centre?;
@@ -200,59 +455,118 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
                 .filter(|&d| d > 0.0)
                 .fold(f64::INFINITY, f64::min);
             let slope = expansion.slope_at_centre().mid().norm();
-            for k in 0..2 {
-                let d = horner(&gradient_coeffs[k], z).norm() / slope;
-                motion[k] = motion[k].max(d * offsets[k].mag() / separation);
+            for ((moved, gradient), offset) in motion
+                .iter_mut()
+                .zip(&quartic.gradients)
+                .zip(&quartic.offsets)
+            {
+                let d = horner(gradient, z).norm() / slope;
+                *moved = moved.max(d * offset.mag() / separation);
             }
         }
         self.motion = Some(motion);
         if motion[0] + motion[1] > MOST_MOTION {
             return None;
         }
-        // The box's polynomials about z by the mean-value form in (δ, u),
-        // term by term: p(z + h; c) + Σ (∂p/∂x_k)(z + h) (x_k − c_k); and
-        // the ∂p/∂x_k themselves. All are first multiplied by Y = 1/p'(z; c)
-        // (the same roots): rotated before each is scaled by its interval
-        // offset, a term's rectangle follows the root's own motion, where
-        // rotating the sum's rectangle afterwards would mix the root's
-        // motion in frequency into its real part.
-        let expand = |z: Complex<f64>| {
-            let at_centre = Expansion::of(&centre, z);
-            let y = Complex::new(1.0, 0.0) / at_centre.slope_at_centre().mid();
-            let y = if y.norm().is_finite() && y.norm() > 0.0 {
-                y
-            } else {
-                Complex::new(1.0, 0.0)
-            };
-            let gradients = gradient_coeffs
-                .each_ref()
-                .map(|g| Expansion::of(g, z).rotated(y));
-            let mut e = at_centre.rotated(y);
-            for (g, &offset) in gradients.iter().zip(&offsets) {
-                e.add_scaled(g, offset);
-            }
-            (e, gradients)
-        };
         let guesses: Vec<Complex<f64>> = at_centre.iter().map(|(b, ..)| b.mid()).collect();
         // Each rectangle over the box holds the centre's rectangle of the
         // same index, so the one root of the centre's quartic that it holds
         // is that one, whose value the mean-value form starts from below.
-        let over_box = enclose_all(degree, &guesses, |i, _| at_centre[i].0, expand)?;
+        let over_box = enclose_all(
+            degree,
+            &guesses,
+            |i, _| at_centre[i].0,
+            |z| quartic.expand(z),
+        )?;
         let mut e = Enclosure::new(0);
-        for ((root, family, gradients), (point, ..)) in over_box.iter().zip(&at_centre) {
-            // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
-            let inverse_slope = family.slope_over(*root).recip();
-            let (dx, dy) = slope(root);
-            let gradient: [Interval; 2] = std::array::from_fn(|k| {
-                let d = -(gradients[k].value_over(*root) * inverse_slope);
-                dx * d.re + dy * d.im
-            });
-            let natural = excess(root, self.zeta);
-            let mean_value =
-                excess(point, self.zeta) + gradient[0] * offsets[0] + gradient[1] * offsets[1];
-            e.push(natural.intersect(mean_value).unwrap_or(natural), gradient);
-        }
+        quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
         Some(e)
+    }
+
+    /// The box with two roots near the real axis in one disc (where they
+    /// turn from a complex pair into two real roots) and the others in
+    /// rectangles; the disc's bound has no gradient.
+    fn enclose_with_pair(
+        &mut self,
+        cell: &Cell,
+        quartic: &BoxQuartic,
+        roots: &[Complex<f64>],
+        centre_known: bool,
+    ) -> Option<Enclosure> {
+        let degree = quartic.centre.len() - 1;
+        for guess in pair_guesses(roots) {
+            let Some((pair, at_centre)) =
+                enclose_with_pair(degree, &guess, tight, |z| quartic.at_centre(z))
+            else {
+                continue;
+            };
+            if !centre_known {
+                let (cd, cu) = cell.centre();
+                self.centre_verdict = Some((
+                    (cd.to_bits(), cu.to_bits()),
+                    verdict(
+                        at_centre.iter().map(|(root, ..)| root),
+                        Some(&pair),
+                        self.zeta,
+                    ),
+                ));
+            }
+            let singles = PairGuess {
+                singles: at_centre.iter().map(|(b, ..)| b.mid()).collect(),
+                ..guess
+            };
+            let Some((pair, over_box)) = enclose_with_pair(
+                degree,
+                &singles,
+                |i, _| at_centre[i].0,
+                |z| quartic.expand(z),
+            ) else {
+                continue;
+            };
+            let disc = pair.excess(self.zeta);
+            let mut e = Enclosure::new(0);
+            quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
+            e.push(disc, [Interval::ENTIRE; 2]);
+            return Some(e);
+        }
+        None
+    }
+}
+
+impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
+    fn split_across(&self) -> Option<usize> {
+        let [delta, u] = self.motion?;
+        Some(if delta >= u { 0 } else { 1 })
+    }
+
+    fn enclose(&mut self, cell: &Cell) -> Option<Enclosure> {
+        self.motion = None;
+        self.centre_verdict = None;
+        let (cd, cu) = cell.centre();
+        let centre = self
+            .source
+            .quartic(Interval::point(cd), Interval::point(cu))
+            .a;
+        let over = self
+            .source
+            .quartic(cell.delta, Dual::<2>::variable(1, cell.u))
+            .a;
+        let quartic = BoxQuartic {
+            centre,
+            gradients: std::array::from_fn(|k| over.map(|c| c.gradient[k])),
+            offsets: [
+                cell.delta - Interval::point(cd),
+                cell.u - Interval::point(cu),
+            ],
+        };
+        let roots = approximate_roots(&centre)?;
+        if let Some(e) = self.enclose_singly(cell, &quartic, &upper_half(&roots)) {
+            return Some(e);
+        }
+        let centre_known = self
+            .centre_verdict
+            .is_some_and(|(_, v)| v != PointVerdict::Unknown);
+        self.enclose_with_pair(cell, &quartic, &roots, centre_known)
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
@@ -265,14 +579,101 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
             .source
             .quartic(Interval::point(delta), Interval::point(u))
             .a;
-        let Some(guesses) = approximate_roots(&coeffs) else {
+        let Some(roots) = approximate_roots(&coeffs) else {
             return PointVerdict::Unknown;
         };
-        let Some(roots) = enclose_all(coeffs.len() - 1, &guesses, tight, |z| {
-            (Expansion::of(&coeffs, z), ())
-        }) else {
-            return PointVerdict::Unknown;
+        let expand = |z| (Expansion::of(&coeffs, z), ());
+        let degree = coeffs.len() - 1;
+        if let Some(singles) = enclose_all(degree, &upper_half(&roots), tight, expand) {
+            return verdict(singles.iter().map(|(root, ..)| root), None, self.zeta);
+        }
+        for guess in pair_guesses(&roots) {
+            if let Some((pair, singles)) = enclose_with_pair(degree, &guess, tight, expand) {
+                return verdict(
+                    singles.iter().map(|(root, ..)| root),
+                    Some(&pair),
+                    self.zeta,
+                );
+            }
+        }
+        PointVerdict::Unknown
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    proptest::proptest! {
+        /// Every point of a disc has at least the damping ratio the disc's
+        /// bound claims for it: the bound is checked against the points of
+        /// its boundary circle, where the least damping ratio lies.
+        #[test]
+        fn the_bound_on_a_disc_holds_at_its_points(
+            re in -3.0..-0.01_f64,
+            im in 0.0..3.0_f64,
+            fraction in 0.0..1.0_f64,
+            on_axis in proptest::bool::ANY,
+        ) {
+            let centre = Complex::new(re, if on_axis { 0.0 } else { im });
+            let pair = Pair { centre, radius: fraction * centre.norm() };
+            let bound = pair.excess(0.0);
+            for k in 0..720 {
+                let angle = std::f64::consts::TAU * f64::from(k) / 720.0;
+                let z = centre + Complex::from_polar(pair.radius, angle);
+                let zeta = -z.re / z.norm();
+                proptest::prop_assert!(zeta >= bound.lo - 1e-12, "{zeta} below {bound:?} at {z}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_bound_on_a_disc_is_sharp_on_the_axis_and_says_nothing_past_the_imaginary_axis() {
+        // About −1 with radius 0.6 the steepest point is at angle arcsin 0.6.
+        let on_axis = Pair {
+            centre: Complex::new(-1.0, 0.0),
+            radius: 0.6,
         };
-        verdict(roots.iter().map(|(root, ..)| root), self.zeta)
+        let e = on_axis.excess(0.5);
+        assert!((e.lo - (0.8 - 0.5)).abs() < 1e-12, "{e:?}");
+        assert!(e.hi >= 0.5);
+        // A disc that crosses the imaginary axis has no positive bound.
+        let crossing = Pair {
+            centre: Complex::new(-0.2, 1.0),
+            radius: 0.5,
+        };
+        assert!(crossing.excess(0.0).lo <= -1.0);
+    }
+
+    #[test]
+    fn pairs_are_found_where_a_pair_turns_real_and_where_two_pairs_meet() {
+        let turning = [
+            Complex::new(-1.0, 1e-3),
+            Complex::new(-1.0, -1e-3),
+            Complex::new(-0.5, 2.0),
+            Complex::new(-0.5, -2.0),
+        ];
+        let guesses = pair_guesses(&turning);
+        assert_eq!(guesses[0].centre, Complex::new(-1.0, 0.0));
+        assert_eq!(guesses[0].singles, vec![Complex::new(-0.5, 2.0)]);
+        let meeting = [
+            Complex::new(-0.3, 1.0),
+            Complex::new(-0.3, -1.0),
+            Complex::new(-0.31, 1.01),
+            Complex::new(-0.31, -1.01),
+        ];
+        let guesses = pair_guesses(&meeting);
+        assert_eq!(guesses.len(), 1, "only the pair above the axis");
+        assert!((guesses[0].centre - Complex::new(-0.305, 1.005)).norm() < 1e-12);
+        assert!(guesses[0].singles.is_empty());
+        // Roots far apart make no pair, nor does a pair no disc short of
+        // the origin could hold.
+        let apart = [
+            Complex::new(-0.2, 1.0),
+            Complex::new(-0.2, -1.0),
+            Complex::new(-1.0, 3.0),
+            Complex::new(-1.0, -3.0),
+        ];
+        assert!(pair_guesses(&apart).is_empty());
     }
 }
