@@ -304,6 +304,7 @@ impl Prover {
                     zeta,
                     motion: None,
                     centre_verdict: None,
+                    hardest: None,
                 };
                 run(&mut test, whole, budget)
             }

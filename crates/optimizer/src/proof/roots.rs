@@ -163,11 +163,17 @@ struct PairGuess {
 const PAIR_SPREAD: f64 = 0.3;
 
 /// The pairs of roots close to each other compared with their distance
-/// from the rest, closest first.
-fn pair_guesses(roots: &[Complex<f64>]) -> Vec<PairGuess> {
+/// from the rest, closest first; only those holding `with` (or its
+/// conjugate) when it is given, and whose disc could show a damping ratio
+/// of `zeta` (a disc holding both is no smaller than their reach).
+fn pair_guesses(roots: &[Complex<f64>], with: Option<Complex<f64>>, zeta: f64) -> Vec<PairGuess> {
+    let holds = |k: usize| with.is_none_or(|z| roots[k] == z || roots[k] == z.conj());
     let mut found: Vec<(f64, PairGuess)> = Vec::new();
     for i in 0..roots.len() {
         for j in (i + 1)..roots.len() {
+            if !(holds(i) || holds(j)) {
+                continue;
+            }
             let mean = 0.5 * (roots[i] + roots[j]);
             let reach = |c: Complex<f64>| (roots[i] - c).norm().max((roots[j] - c).norm());
             // A pair that reaches across the real axis is held with its
@@ -212,7 +218,11 @@ fn pair_guesses(roots: &[Complex<f64>]) -> Vec<PairGuess> {
                 .collect();
             let most = (0.5 * distance).min(centre.norm());
             // A disc holding both is wider than the pair's reach.
-            if spread >= most {
+            let smallest = Pair {
+                centre,
+                radius: spread,
+            };
+            if spread >= most || smallest.excess(zeta).lo < 0.0 {
                 continue;
             }
             found.push((
@@ -310,6 +320,10 @@ pub(crate) struct RootTest<'a, S: QuarticSource> {
     pub motion: Option<[f64; 2]>,
     /// The verdict at the centre of the last box enclosed, by its bits.
     pub centre_verdict: Option<((u64, u64), PointVerdict)>,
+    /// The centre's root (Im ≥ 0) that moves most across the last box
+    /// relative to its distance from the others, where all were enclosed
+    /// at the centre: only a pair holding it is tried over that box.
+    pub hardest: Option<Complex<f64>>,
 }
 
 /// The verdict on rectangles holding all of a quartic's roots, and on a
@@ -444,6 +458,7 @@ impl<S: QuarticSource> RootTest<'_, S> {
                 .fold(Complex::new(0.0, 0.0), |acc, x| acc * z + x.mid())
         };
         let mut motion = [0.0_f64; 2];
+        let mut hardest = (0.0_f64, None);
         for (i, (&z, (_, expansion, ()))) in guesses.iter().zip(&at_centre).enumerate() {
             let separation = guesses
                 .iter()
@@ -455,16 +470,22 @@ impl<S: QuarticSource> RootTest<'_, S> {
                 .filter(|&d| d > 0.0)
                 .fold(f64::INFINITY, f64::min);
             let slope = expansion.slope_at_centre().mid().norm();
+            let mut own = 0.0;
             for ((moved, gradient), offset) in motion
                 .iter_mut()
                 .zip(&quartic.gradients)
                 .zip(&quartic.offsets)
             {
-                let d = horner(gradient, z).norm() / slope;
-                *moved = moved.max(d * offset.mag() / separation);
+                let d = horner(gradient, z).norm() / slope * offset.mag() / separation;
+                *moved = moved.max(d);
+                own += d;
+            }
+            if own > hardest.0 {
+                hardest = (own, Some(z));
             }
         }
         self.motion = Some(motion);
+        self.hardest = hardest.1;
         if motion[0] + motion[1] > MOST_MOTION {
             return None;
         }
@@ -494,7 +515,7 @@ impl<S: QuarticSource> RootTest<'_, S> {
         centre_known: bool,
     ) -> Option<Enclosure> {
         let degree = quartic.centre.len() - 1;
-        for guess in pair_guesses(roots) {
+        for guess in pair_guesses(roots, self.hardest, self.zeta) {
             let Some((pair, at_centre)) =
                 enclose_with_pair(degree, &guess, tight, |z| quartic.at_centre(z))
             else {
@@ -542,6 +563,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
     fn enclose(&mut self, cell: &Cell) -> Option<Enclosure> {
         self.motion = None;
         self.centre_verdict = None;
+        self.hardest = None;
         let (cd, cu) = cell.centre();
         let centre = self
             .source
@@ -587,7 +609,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         if let Some(singles) = enclose_all(degree, &upper_half(&roots), tight, expand) {
             return verdict(singles.iter().map(|(root, ..)| root), None, self.zeta);
         }
-        for guess in pair_guesses(&roots) {
+        for guess in pair_guesses(&roots, None, self.zeta) {
             if let Some((pair, singles)) = enclose_with_pair(degree, &guess, tight, expand) {
                 return verdict(
                     singles.iter().map(|(root, ..)| root),
@@ -653,7 +675,7 @@ mod tests {
             Complex::new(-0.5, 2.0),
             Complex::new(-0.5, -2.0),
         ];
-        let guesses = pair_guesses(&turning);
+        let guesses = pair_guesses(&turning, None, 0.5);
         assert_eq!(guesses[0].centre, Complex::new(-1.0, 0.0));
         assert_eq!(guesses[0].singles, vec![Complex::new(-0.5, 2.0)]);
         let meeting = [
@@ -662,7 +684,7 @@ mod tests {
             Complex::new(-0.31, 1.01),
             Complex::new(-0.31, -1.01),
         ];
-        let guesses = pair_guesses(&meeting);
+        let guesses = pair_guesses(&meeting, None, 0.2);
         assert_eq!(guesses.len(), 1, "only the pair above the axis");
         assert!((guesses[0].centre - Complex::new(-0.305, 1.005)).norm() < 1e-12);
         assert!(guesses[0].singles.is_empty());
@@ -674,6 +696,6 @@ mod tests {
             Complex::new(-1.0, 3.0),
             Complex::new(-1.0, -3.0),
         ];
-        assert!(pair_guesses(&apart).is_empty());
+        assert!(pair_guesses(&apart, None, 0.0).is_empty());
     }
 }
