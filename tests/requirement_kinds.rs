@@ -948,6 +948,70 @@ fn a_pair_of_roots_turning_real_inside_the_envelope_has_its_damping_proven() {
     }
 }
 
+/// A sway so strongly damped (CYβ ≈ −410) that inside the envelope a real
+/// root meets the lateral pair as it turns real: three roots nearly at one
+/// point, which neither a rectangle nor a disc of two holds apart (third
+/// review: every proof ended undecided and the problem was called
+/// infeasible, though a wheel of true worst ζ 0.44 existed); one disc holds
+/// all three.
+#[test]
+fn three_roots_meeting_inside_the_envelope_have_their_damping_proven() {
+    let lateral = [("damping", 0.3)];
+    let label = format!("three roots meeting, lateral {}", table(&lateral));
+    let case = Case::new(
+        &lateral,
+        LONGITUDINAL,
+        &[
+            ("cd", "0.5974394071329586".to_owned()),
+            ("cy_beta", "-409.9669776382831".to_owned()),
+            ("cn_beta", "3.3951705486969077".to_owned()),
+            (
+                "drag_to_weight",
+                "[0.20893087970384125, 1.0446543985192063]".to_owned(),
+            ),
+            (
+                "cable_length",
+                "[146.6961918681906, 733.480959340953]".to_owned(),
+            ),
+        ],
+    );
+    let solution = optimal(&case, &label);
+    assert_meets_everywhere(&case, &solution.points, &label);
+    // The case is what it claims: for a wheel met on the way (third
+    // review), three roots come together near D/W 0.98 and a 243 ft cable
+    // (within 3 % of their size of each other at the point the review
+    // found; a spread like the cube root of the distance from it, so
+    // within 15 % on a grid of a few thousand points around it).
+    let mass = case.problem.system.mass(&Wheel {
+        shape: WheelShape::Disk,
+        fraction: 0.07596692345950662,
+        radius: 1.313701426199998,
+        spin: 349.13011788045367,
+    });
+    let tightest = stations(&case.problem, (0.97, 0.99), (235.0, 250.0), (41, 41))
+        .iter()
+        .map(|s| {
+            let r = roots(&quartic(Mode::Lateral, &mass, s));
+            (0..4)
+                .map(|skip| {
+                    let three: Vec<Complex<f64>> =
+                        (0..4).filter(|&k| k != skip).map(|k| r[k]).collect();
+                    let size = three.iter().map(|z| z.norm()).fold(0.0, f64::max);
+                    let spread = (0..3)
+                        .flat_map(|i| (0..3).map(move |j| (i, j)))
+                        .map(|(i, j)| (three[i] - three[j]).norm())
+                        .fold(0.0, f64::max);
+                    spread / size
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        tightest < 0.15,
+        "{label}: the closest three roots are {tightest} apart"
+    );
+}
+
 /// Near the best worst-case damping ratio or decay rate any wheel reaches
 /// (0.00371 and 0.00302 1/s, as the diagnoses of unreachable ones say),
 /// the spins meeting the requirement form a narrow window that closes

@@ -293,8 +293,8 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
                 }
                 Verdict::Unproven(p) => format!(
                     "FAIL: not proven, and not refuted either: the proof stopped \
-                     undecided (its box budget spent, or a margin within rounding \
-                     of its bound) near {} {}",
+                     undecided (its box budget spent: a margin within rounding \
+                     of its bound, or roots too close together to hold apart) near {} {}",
                     with_unit(p.value, r.kind.unit()),
                     at(p)
                 ),

@@ -101,26 +101,37 @@ fn enclose_all<X>(
     Some(boxes)
 }
 
-/// Two roots held together in one disc: where a complex pair turns into
-/// two real roots (a double real root between), or where two complex pairs
-/// meet, no rectangle isolates either root, but a disc holds both. A disc
-/// about the real axis holds a pair with its mirror images; a disc above it
-/// holds two complex roots, and its mirror image their conjugates.
+/// Roots held together in one disc. Where a complex pair turns into two
+/// real roots (a double real root between), where a real root meets such
+/// a pair (a triple root), or where two complex pairs meet, no rectangle
+/// isolates one root, but a disc holds the cluster. A disc about the real
+/// axis holds its cluster with the mirror images; a disc above it holds
+/// complex roots, and its mirror image their conjugates.
 #[derive(Debug, Clone, Copy)]
-struct Pair {
+struct Cluster {
     centre: Complex<f64>,
     radius: f64,
+    /// Roots in the disc.
+    size: usize,
 }
 
-impl Pair {
+impl Cluster {
     /// Roots the disc and its mirror image hold between them.
     fn held(&self) -> usize {
-        if self.centre.im == 0.0 { 2 } else { 4 }
+        if self.centre.im == 0.0 {
+            self.size
+        } else {
+            2 * self.size
+        }
     }
 
-    /// The smallest rectangle holding the disc.
+    /// A rectangle holding the disc, its sides rounded outward.
     fn bounds(&self) -> ComplexInterval {
-        ComplexInterval::around(self.centre, self.radius)
+        let r = Interval::new(-self.radius, self.radius);
+        ComplexInterval {
+            re: Interval::point(self.centre.re) + r,
+            im: Interval::point(self.centre.im) + r,
+        }
     }
 
     /// The damping ratio's excess over `zeta` in the disc. Seen from the
@@ -148,114 +159,137 @@ impl Pair {
     }
 }
 
-/// A pair of the centre's roots that one disc may hold: the disc's centre
-/// (on the real axis or above it), the largest radius that keeps it clear
-/// of the other roots, and the roots left to rectangles (one of each
-/// conjugate pair).
-struct PairGuess {
+/// A cluster of the centre's roots that one disc may hold: the disc's
+/// centre (on the real axis or above it), how many roots it holds, the
+/// largest radius that keeps it clear of the other roots, and the roots
+/// left to rectangles (one of each conjugate pair).
+struct ClusterGuess {
     centre: Complex<f64>,
+    size: usize,
     most: f64,
     singles: Vec<Complex<f64>>,
 }
 
-/// How close two roots must be, relative to their distance from the
-/// others, to be tried as a pair.
-const PAIR_SPREAD: f64 = 0.3;
+/// How close a cluster's roots must be, relative to their distance from
+/// the others, to be tried in one disc.
+const CLUSTER_SPREAD: f64 = 0.3;
 
-/// The pairs of roots close to each other compared with their distance
-/// from the rest, closest first; only those holding `with` (or its
-/// conjugate) when it is given, and whose disc could show a damping ratio
-/// of `zeta` (a disc holding both is no smaller than their reach).
-fn pair_guesses(roots: &[Complex<f64>], with: Option<Complex<f64>>, zeta: f64) -> Vec<PairGuess> {
-    let holds = |k: usize| with.is_none_or(|z| roots[k] == z || roots[k] == z.conj());
-    let mut found: Vec<(f64, PairGuess)> = Vec::new();
-    for i in 0..roots.len() {
-        for j in (i + 1)..roots.len() {
-            if !(holds(i) || holds(j)) {
-                continue;
-            }
-            let mean = 0.5 * (roots[i] + roots[j]);
-            let reach = |c: Complex<f64>| (roots[i] - c).norm().max((roots[j] - c).norm());
-            // A pair that reaches across the real axis is held with its
-            // mirror image, about the axis; one below it, by its mirror.
-            let about_axis = mean.im.abs() <= reach(mean);
-            if !about_axis && mean.im < 0.0 {
-                continue;
-            }
-            let centre = if about_axis {
-                Complex::new(mean.re, 0.0)
-            } else {
-                mean
-            };
-            if centre.re >= 0.0 {
-                continue;
-            }
-            let spread = reach(centre);
-            let mut others: Vec<Complex<f64>> = (0..roots.len())
-                .filter(|&k| k != i && k != j)
-                .map(|k| roots[k])
-                .collect();
-            let distance = others
-                .iter()
-                .map(|w| (w - centre).norm())
-                .fold(f64::INFINITY, f64::min);
-            if spread.is_nan() || spread >= PAIR_SPREAD * distance {
-                continue;
-            }
-            // Above the axis, the two roots nearest the mirror image are
-            // the conjugates, which the mirror disc holds.
-            if !about_axis {
-                let mirror = centre.conj();
-                others.sort_by(|a, b| (a - mirror).norm().total_cmp(&(b - mirror).norm()));
-                others.drain(..2.min(others.len()));
-            }
-            // The rest as `enclose_all` takes them: a complex pair by its
-            // upper root, a real root as it is.
-            let singles = others
-                .iter()
-                .filter(|w| w.im >= 0.0)
-                .map(|w| Complex::new(w.re, w.im.abs()))
-                .collect();
-            let most = (0.5 * distance).min(centre.norm());
-            // A disc holding both is wider than the pair's reach.
-            let smallest = Pair {
-                centre,
-                radius: spread,
-            };
-            if spread >= most || smallest.excess(zeta).lo < 0.0 {
-                continue;
-            }
-            found.push((
-                spread / distance,
-                PairGuess {
-                    centre,
-                    most,
-                    singles,
-                },
-            ));
+/// The clusters of two or three roots close to each other compared with
+/// their distance from the rest, tightest first; only those holding `with`
+/// (or its conjugate) when it is given, and whose disc could show a damping
+/// ratio of `zeta` (a disc holding them is no smaller than their reach).
+fn cluster_guesses(
+    roots: &[Complex<f64>],
+    with: Option<Complex<f64>>,
+    zeta: f64,
+) -> Vec<ClusterGuess> {
+    let n = roots.len();
+    let pairs = (0..n).flat_map(|i| ((i + 1)..n).map(move |j| ([i, j, 0], 2)));
+    let triples = (0..n)
+        .flat_map(|i| ((i + 1)..n).flat_map(move |j| ((j + 1)..n).map(move |k| ([i, j, k], 3))));
+    let mut found: Vec<(f64, ClusterGuess)> = Vec::new();
+    for (indices, size) in pairs.chain(triples) {
+        let members = &indices[..size];
+        let holds = |k: &usize| with.is_none_or(|z| roots[*k] == z || roots[*k] == z.conj());
+        if !members.iter().any(holds) {
+            continue;
         }
+        let mean = members
+            .iter()
+            .fold(Complex::new(0.0, 0.0), |sum, &k| sum + roots[k])
+            / size as f64;
+        let reach = |c: Complex<f64>| {
+            members
+                .iter()
+                .map(|&k| (roots[k] - c).norm())
+                .fold(0.0, f64::max)
+        };
+        // A cluster that reaches across the real axis is held with its
+        // mirror image, about the axis; one below it, by its mirror; an odd
+        // one only on the axis (it holds a real root).
+        let about_axis = mean.im.abs() <= reach(mean);
+        if !about_axis && (mean.im < 0.0 || size % 2 == 1) {
+            continue;
+        }
+        let centre = if about_axis {
+            Complex::new(mean.re, 0.0)
+        } else {
+            mean
+        };
+        if centre.re >= 0.0 {
+            continue;
+        }
+        let spread = reach(centre);
+        let others = (0..n).filter(|k| !members.contains(k)).map(|k| roots[k]);
+        let distance = others
+            .clone()
+            .map(|w| (w - centre).norm())
+            .fold(f64::INFINITY, f64::min);
+        if spread.is_nan() || spread >= CLUSTER_SPREAD * distance {
+            continue;
+        }
+        let mut others: Vec<Complex<f64>> = others.collect();
+        // Above the axis, the roots nearest the mirror image are the
+        // conjugates, which the mirror disc holds.
+        if !about_axis {
+            let mirror = centre.conj();
+            others.sort_by(|a, b| (a - mirror).norm().total_cmp(&(b - mirror).norm()));
+            others.drain(..size.min(others.len()));
+        }
+        // The rest as `enclose_all` takes them: a complex pair by its
+        // upper root, a real root as it is.
+        let singles = others
+            .iter()
+            .filter(|w| w.im >= 0.0)
+            .map(|w| Complex::new(w.re, w.im.abs()))
+            .collect();
+        let most = (0.5 * distance).min(centre.norm());
+        // A disc holding them is wider than their reach.
+        let smallest = Cluster {
+            centre,
+            radius: spread,
+            size,
+        };
+        if spread >= most || smallest.excess(zeta).lo < 0.0 {
+            continue;
+        }
+        found.push((
+            spread / distance,
+            ClusterGuess {
+                centre,
+                size,
+                most,
+                singles,
+            },
+        ));
     }
     found.sort_by(|a, b| a.0.total_cmp(&b.0));
     found.into_iter().map(|(_, guess)| guess).collect()
 }
 
-/// The radius of a disc about the expansion's centre holding exactly two
+/// The radius of a disc about the expansion's centre holding exactly `k`
 /// roots of every polynomial of the family, at most `most`.
-fn pair_radius(expansion: &Expansion, most: f64) -> Option<f64> {
+fn cluster_radius(expansion: &Expansion, k: usize, most: f64) -> Option<f64> {
     let terms = expansion.terms();
-    if terms.len() < 3 {
+    if terms.len() <= k {
         return None;
     }
-    let size = |k: usize| terms[k].norm_squared().sqrt();
-    let (a0, a1, a2) = (size(0).hi, size(1).hi, size(2).lo);
-    if a2.is_nan() || a2 <= 0.0 {
+    let size = |j: usize| terms[j].norm_squared().sqrt();
+    let lead = size(k).lo;
+    if lead.is_nan() || lead <= 0.0 {
         return None;
     }
-    // The pair's own reach, from its quadratic `a2 h² + a1 h + a0`, is
-    // where the test can first succeed.
-    let mut r = (2.0 * (a1 / a2).max((a0 / a2).sqrt())).max(1e-3 * most);
+    // The cluster's own reach, from the terms below the k-th (the roots
+    // of `Σ_{j≤k} t_j h^j` are within the largest `(|t_j|/|t_k|)^(1/(k−j))`
+    // twice over), is where the test can first succeed. (A floor much above
+    // rounding would cost the damping bound that much where the cluster is
+    // nearly a multiple root, as where two pairs meet.)
+    let reach = (0..k)
+        .map(|j| (size(j).hi / lead).powf(1.0 / (k - j) as f64))
+        .fold(0.0, f64::max);
+    let mut r = (2.0 * reach).max(1e-12 * most);
     while r < most {
-        if expansion.holds_roots_within(2, r) {
+        if expansion.holds_roots_within(k, r) {
             return Some(r);
         }
         r *= 1.5;
@@ -263,31 +297,32 @@ fn pair_radius(expansion: &Expansion, most: f64) -> Option<f64> {
     None
 }
 
-/// One pair in a disc (with its mirror image) and the other roots in
+/// One cluster in a disc (with its mirror image) and the other roots in
 /// rectangles, all disjoint, or `None`. `least` and `expand` are as for
 /// [`enclose_all`], whose rectangles are the second part.
 #[allow(clippy::type_complexity)]
-fn enclose_with_pair<X>(
+fn enclose_with_cluster<X>(
     degree: usize,
-    guess: &PairGuess,
+    guess: &ClusterGuess,
     least: impl Fn(usize, Complex<f64>) -> ComplexInterval,
     expand: impl Fn(Complex<f64>) -> (Expansion, X),
-) -> Option<(Pair, Vec<(ComplexInterval, Expansion, X)>)> {
+) -> Option<(Cluster, Vec<(ComplexInterval, Expansion, X)>)> {
     let (about, _) = expand(guess.centre);
-    let pair = Pair {
+    let cluster = Cluster {
         centre: guess.centre,
-        radius: pair_radius(&about, guess.most)?,
+        radius: cluster_radius(&about, guess.size, guess.most)?,
+        size: guess.size,
     };
-    let disc = pair.bounds();
+    let disc = cluster.bounds();
     let mirror = ComplexInterval {
         re: disc.re,
         im: -disc.im,
     };
-    if pair.held() == 4 && !disc.disjoint(&mirror) {
+    if cluster.held() > cluster.size && !disc.disjoint(&mirror) {
         return None;
     }
     let singles = enclose_all(
-        degree.checked_sub(pair.held())?,
+        degree.checked_sub(cluster.held())?,
         &guess.singles,
         least,
         expand,
@@ -297,7 +332,7 @@ fn enclose_with_pair<X>(
     singles
         .iter()
         .all(|(b, ..)| b.disjoint(&disc) && b.disjoint(&mirror))
-        .then_some((pair, singles))
+        .then_some((cluster, singles))
 }
 
 /// The largest first-order motion of a root across a box, relative to its
@@ -322,15 +357,15 @@ pub(crate) struct RootTest<'a, S: QuarticSource> {
     pub centre_verdict: Option<((u64, u64), PointVerdict)>,
     /// The centre's root (Im ≥ 0) that moves most across the last box
     /// relative to its distance from the others, where all were enclosed
-    /// at the centre: only a pair holding it is tried over that box.
+    /// at the centre: only a cluster holding it is tried over that box.
     pub hardest: Option<Complex<f64>>,
 }
 
 /// The verdict on rectangles holding all of a quartic's roots, and on a
-/// disc holding two of them.
+/// disc holding some of them.
 fn verdict<'r>(
     roots: impl Iterator<Item = &'r ComplexInterval>,
-    pair: Option<&Pair>,
+    cluster: Option<&Cluster>,
     zeta: f64,
 ) -> PointVerdict {
     let mut verdict = PointVerdict::Holds;
@@ -344,8 +379,8 @@ fn verdict<'r>(
         }
     }
     // A disc's bound is a lower bound only: it never refutes.
-    if let Some(pair) = pair
-        && pair.excess(zeta).lo < 0.0
+    if let Some(cluster) = cluster
+        && cluster.excess(zeta).lo < 0.0
     {
         verdict = PointVerdict::Unknown;
     }
@@ -504,10 +539,9 @@ impl<S: QuarticSource> RootTest<'_, S> {
         Some(e)
     }
 
-    /// The box with two roots near the real axis in one disc (where they
-    /// turn from a complex pair into two real roots) and the others in
-    /// rectangles; the disc's bound has no gradient.
-    fn enclose_with_pair(
+    /// The box with a cluster of roots in one disc (with its mirror image)
+    /// and the others in rectangles; the disc's bound has no gradient.
+    fn enclose_with_cluster(
         &mut self,
         cell: &Cell,
         quartic: &BoxQuartic,
@@ -515,9 +549,9 @@ impl<S: QuarticSource> RootTest<'_, S> {
         centre_known: bool,
     ) -> Option<Enclosure> {
         let degree = quartic.centre.len() - 1;
-        for guess in pair_guesses(roots, self.hardest, self.zeta) {
-            let Some((pair, at_centre)) =
-                enclose_with_pair(degree, &guess, tight, |z| quartic.at_centre(z))
+        for guess in cluster_guesses(roots, self.hardest, self.zeta) {
+            let Some((cluster, at_centre)) =
+                enclose_with_cluster(degree, &guess, tight, |z| quartic.at_centre(z))
             else {
                 continue;
             };
@@ -527,16 +561,16 @@ impl<S: QuarticSource> RootTest<'_, S> {
                     (cd.to_bits(), cu.to_bits()),
                     verdict(
                         at_centre.iter().map(|(root, ..)| root),
-                        Some(&pair),
+                        Some(&cluster),
                         self.zeta,
                     ),
                 ));
             }
-            let singles = PairGuess {
+            let singles = ClusterGuess {
                 singles: at_centre.iter().map(|(b, ..)| b.mid()).collect(),
                 ..guess
             };
-            let Some((pair, over_box)) = enclose_with_pair(
+            let Some((cluster, over_box)) = enclose_with_cluster(
                 degree,
                 &singles,
                 |i, _| at_centre[i].0,
@@ -544,7 +578,7 @@ impl<S: QuarticSource> RootTest<'_, S> {
             ) else {
                 continue;
             };
-            let disc = pair.excess(self.zeta);
+            let disc = cluster.excess(self.zeta);
             let mut e = Enclosure::new(0);
             quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
             e.push(disc, [Interval::ENTIRE; 2]);
@@ -588,7 +622,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         let centre_known = self
             .centre_verdict
             .is_some_and(|(_, v)| v != PointVerdict::Unknown);
-        self.enclose_with_pair(cell, &quartic, &roots, centre_known)
+        self.enclose_with_cluster(cell, &quartic, &roots, centre_known)
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
@@ -609,11 +643,11 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         if let Some(singles) = enclose_all(degree, &upper_half(&roots), tight, expand) {
             return verdict(singles.iter().map(|(root, ..)| root), None, self.zeta);
         }
-        for guess in pair_guesses(&roots, None, self.zeta) {
-            if let Some((pair, singles)) = enclose_with_pair(degree, &guess, tight, expand) {
+        for guess in cluster_guesses(&roots, None, self.zeta) {
+            if let Some((cluster, singles)) = enclose_with_cluster(degree, &guess, tight, expand) {
                 return verdict(
                     singles.iter().map(|(root, ..)| root),
-                    Some(&pair),
+                    Some(&cluster),
                     self.zeta,
                 );
             }
@@ -638,11 +672,11 @@ mod tests {
             on_axis in proptest::bool::ANY,
         ) {
             let centre = Complex::new(re, if on_axis { 0.0 } else { im });
-            let pair = Pair { centre, radius: fraction * centre.norm() };
-            let bound = pair.excess(0.0);
+            let disc = Cluster { centre, radius: fraction * centre.norm(), size: 2 };
+            let bound = disc.excess(0.0);
             for k in 0..720 {
                 let angle = std::f64::consts::TAU * f64::from(k) / 720.0;
-                let z = centre + Complex::from_polar(pair.radius, angle);
+                let z = centre + Complex::from_polar(disc.radius, angle);
                 let zeta = -z.re / z.norm();
                 proptest::prop_assert!(zeta >= bound.lo - 1e-12, "{zeta} below {bound:?} at {z}");
             }
@@ -652,40 +686,61 @@ mod tests {
     #[test]
     fn the_bound_on_a_disc_is_sharp_on_the_axis_and_says_nothing_past_the_imaginary_axis() {
         // About −1 with radius 0.6 the steepest point is at angle arcsin 0.6.
-        let on_axis = Pair {
+        let on_axis = Cluster {
             centre: Complex::new(-1.0, 0.0),
             radius: 0.6,
+            size: 2,
         };
         let e = on_axis.excess(0.5);
         assert!((e.lo - (0.8 - 0.5)).abs() < 1e-12, "{e:?}");
         assert!(e.hi >= 0.5);
         // A disc that crosses the imaginary axis has no positive bound.
-        let crossing = Pair {
+        let crossing = Cluster {
             centre: Complex::new(-0.2, 1.0),
             radius: 0.5,
+            size: 2,
         };
         assert!(crossing.excess(0.0).lo <= -1.0);
     }
 
     #[test]
-    fn pairs_are_found_where_a_pair_turns_real_and_where_two_pairs_meet() {
+    fn clusters_are_found_where_a_pair_turns_real_where_it_meets_a_real_root_and_where_two_pairs_meet()
+     {
         let turning = [
             Complex::new(-1.0, 1e-3),
             Complex::new(-1.0, -1e-3),
             Complex::new(-0.5, 2.0),
             Complex::new(-0.5, -2.0),
         ];
-        let guesses = pair_guesses(&turning, None, 0.5);
+        let guesses = cluster_guesses(&turning, None, 0.5);
         assert_eq!(guesses[0].centre, Complex::new(-1.0, 0.0));
+        assert_eq!(guesses[0].size, 2);
         assert_eq!(guesses[0].singles, vec![Complex::new(-0.5, 2.0)]);
+        // A real root among them: the three together, tightest first, the
+        // other real root left single.
+        let triple = [
+            Complex::new(-1.0, 1e-3),
+            Complex::new(-1.0, -1e-3),
+            Complex::new(-1.0005, 0.0),
+            Complex::new(-3.0, 0.0),
+        ];
+        let guesses = cluster_guesses(&triple, None, 0.5);
+        let three = guesses.iter().find(|g| g.size == 3).expect("a triple");
+        assert!((three.centre - Complex::new(-1.0005 / 3.0 - 2.0 / 3.0, 0.0)).norm() < 1e-12);
+        assert_eq!(three.singles, vec![Complex::new(-3.0, 0.0)]);
         let meeting = [
             Complex::new(-0.3, 1.0),
             Complex::new(-0.3, -1.0),
             Complex::new(-0.31, 1.01),
             Complex::new(-0.31, -1.01),
         ];
-        let guesses = pair_guesses(&meeting, None, 0.2);
-        assert_eq!(guesses.len(), 1, "only the pair above the axis");
+        let guesses = cluster_guesses(&meeting, None, 0.2);
+        assert_eq!(
+            guesses.len(),
+            1,
+            "only the pair above the axis, no odd cluster off it"
+        );
+        assert_eq!(guesses[0].size, 2);
         assert!((guesses[0].centre - Complex::new(-0.305, 1.005)).norm() < 1e-12);
         assert!(guesses[0].singles.is_empty());
         // Roots far apart make no pair, nor does a pair no disc short of
@@ -696,6 +751,6 @@ mod tests {
             Complex::new(-1.0, 3.0),
             Complex::new(-1.0, -3.0),
         ];
-        assert!(pair_guesses(&apart, None, 0.0).is_empty());
+        assert!(cluster_guesses(&apart, None, 0.0).is_empty());
     }
 }
