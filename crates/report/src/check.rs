@@ -6,6 +6,7 @@ use optimizer::check::CheckReport;
 use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
+use optimizer::shown::Shown;
 use optimizer::{CoupledReport, CoupledVerdict, ModeReport, RequirementCheck, Verdict};
 use serde::Serialize;
 
@@ -272,10 +273,13 @@ pub fn check_text(problem: &Problem, wheel: &Wheel, report: &CheckReport) -> Str
             } else {
                 "≤"
             };
+            // The requirement as written: rounded, 0.9999999 would read 1.
+            let unit = r.kind.unit();
             let required = format!(
-                "{} {sign} {}",
+                "{} {sign} {}{}{unit}",
                 r.kind.name(),
-                with_unit(r.value, r.kind.unit())
+                Shown(r.value),
+                if unit.is_empty() { "" } else { " " }
             );
             let verdict = match &check.verdict {
                 Verdict::Proven(proof) => format!(
