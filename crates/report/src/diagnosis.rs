@@ -5,8 +5,9 @@ use model::Mode;
 use optimizer::Diagnosis;
 use optimizer::problem::{Problem, Range};
 use optimizer::requirement::{Kind, Requirement};
+use optimizer::shown::Shown;
 
-use crate::text::{prose, significant};
+use crate::text::prose;
 
 /// The diagnosis as sentences, starting with `infeasible:`; names the mode,
 /// where in the envelope the best allowed wheel still fails, how far off it
@@ -198,17 +199,17 @@ fn bound_in_words(requirement: &Requirement) -> String {
     } else {
         "≤"
     };
-    // The requirement as the file states it, not rounded to 3 digits as
-    // the values found are (a half time of 3001 s read `≤ 3000 s`).
-    let value = significant(requirement.value, STATED_DIGITS).replace('-', "\u{2212}");
+    // The requirement as the file states it, not rounded as the values
+    // found are (a half time of 3001 s read `≤ 3000 s`, and 0.9999999
+    // would read 1).
+    let value = Shown(requirement.value)
+        .to_string()
+        .replace('-', "\u{2212}");
     match requirement.kind.unit() {
         "" => format!("{sign} {value}"),
         unit => format!("{sign} {value} {unit}"),
     }
 }
-
-/// Significant digits a stated requirement is shown to.
-const STATED_DIGITS: u32 = 6;
 
 /// A value of a kind with its unit.
 fn value_in_words(kind: Kind, value: f64) -> String {
