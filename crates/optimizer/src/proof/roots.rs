@@ -546,25 +546,31 @@ impl<S: QuarticSource> RootTest<'_, S> {
         cell: &Cell,
         quartic: &BoxQuartic,
         roots: &[Complex<f64>],
-        centre_known: bool,
     ) -> Option<Enclosure> {
         let degree = quartic.centre.len() - 1;
+        // A cluster enclosed whose disc cannot show ζ is kept only until
+        // one that can is found: a tight pair may come after a wider triple
+        // (fourth review).
+        let mut fallback = None;
         for guess in cluster_guesses(roots, self.hardest, self.zeta) {
             let Some((cluster, at_centre)) =
                 enclose_with_cluster(degree, &guess, tight, |z| quartic.at_centre(z))
             else {
                 continue;
             };
-            if !centre_known {
+            // The first cluster that decides the centre does (an undecided
+            // one leaves the verdict unknown for a later one to decide).
+            let at_centre_verdict = verdict(
+                at_centre.iter().map(|(root, ..)| root),
+                Some(&cluster),
+                self.zeta,
+            );
+            let decided = |v: &Option<((u64, u64), PointVerdict)>| {
+                v.is_some_and(|(_, v)| v != PointVerdict::Unknown)
+            };
+            if !decided(&self.centre_verdict) && at_centre_verdict != PointVerdict::Unknown {
                 let (cd, cu) = cell.centre();
-                self.centre_verdict = Some((
-                    (cd.to_bits(), cu.to_bits()),
-                    verdict(
-                        at_centre.iter().map(|(root, ..)| root),
-                        Some(&cluster),
-                        self.zeta,
-                    ),
-                ));
+                self.centre_verdict = Some(((cd.to_bits(), cu.to_bits()), at_centre_verdict));
             }
             let singles = ClusterGuess {
                 singles: at_centre.iter().map(|(b, ..)| b.mid()).collect(),
@@ -582,9 +588,13 @@ impl<S: QuarticSource> RootTest<'_, S> {
             let mut e = Enclosure::new(0);
             quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
             e.push(disc, [Interval::ENTIRE; 2]);
+            if disc.lo < 0.0 {
+                fallback.get_or_insert(e);
+                continue;
+            }
             return Some(e);
         }
-        None
+        fallback
     }
 }
 
@@ -619,10 +629,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         if let Some(e) = self.enclose_singly(cell, &quartic, &upper_half(&roots)) {
             return Some(e);
         }
-        let centre_known = self
-            .centre_verdict
-            .is_some_and(|(_, v)| v != PointVerdict::Unknown);
-        self.enclose_with_cluster(cell, &quartic, &roots, centre_known)
+        self.enclose_with_cluster(cell, &quartic, &roots)
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
@@ -643,13 +650,17 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         if let Some(singles) = enclose_all(degree, &upper_half(&roots), tight, expand) {
             return verdict(singles.iter().map(|(root, ..)| root), None, self.zeta);
         }
+        // The first cluster that decides the point does.
         for guess in cluster_guesses(&roots, None, self.zeta) {
             if let Some((cluster, singles)) = enclose_with_cluster(degree, &guess, tight, expand) {
-                return verdict(
+                let v = verdict(
                     singles.iter().map(|(root, ..)| root),
                     Some(&cluster),
                     self.zeta,
                 );
+                if v != PointVerdict::Unknown {
+                    return v;
+                }
             }
         }
         PointVerdict::Unknown
