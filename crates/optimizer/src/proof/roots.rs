@@ -22,6 +22,12 @@
 //! a root moves across a box by a fair part of its distance from the
 //! others no enclosure is tried, and such a box is split across the
 //! variable that moves the roots most in those terms.
+//!
+//! Where roots come together (a pair turning real, a real root meeting
+//! such a pair, two pairs meeting) no rectangle isolates one of them; two
+//! or three are then held in one disc ([`Cluster`], by Pellet's test) whose
+//! points' damping ratios have a closed-form lower bound, the other roots
+//! in rectangles as before.
 
 use stability::Complex;
 use stability::complex_interval::{ComplexInterval, Expansion, enclose_root_with};
