@@ -586,9 +586,15 @@ fn check_diagnosis(problem: &Problem, diagnosis: &Diagnosis) -> Result<(), TestC
         b.is_finite() || b == f64::NEG_INFINITY,
         "best margin {b} is neither finite nor −∞"
     );
+    // A bound of 0 is sized as η ≥ 1e-9: a best margin below that fails it.
+    let as_sized = if diagnosis.requirement.value == 0.0 {
+        SolveSettings::default().requirement_slack
+    } else {
+        diagnosis.requirement.value
+    };
     prop_assert!(
-        b < diagnosis.requirement.value,
-        "infeasible, yet the best margin {b} meets the requirement {}: {diagnosis:?}",
+        b < as_sized,
+        "infeasible, yet the best margin {b} meets the requirement {} as sized ({as_sized}): {diagnosis:?}",
         diagnosis.requirement.value
     );
     prop_assert_eq!(

@@ -38,10 +38,24 @@ fn longitudinal_floor(problem: &Problem, diagnosis: &Diagnosis) -> String {
         format!("reach a {what} {bound}")
     };
     let worst = &diagnosis.worst;
+    // Stable, but by less than the margin a bound of 0 is sized with.
+    let at_the_edge = plain_stability && diagnosis.best_value >= 0.0;
+    let (state, why) = if at_the_edge {
+        (
+            "is too close to neutral".to_owned(),
+            format!(
+                " A requirement of 0 is sized as η ≥ {}, so that no design is placed where \
+                 rounding decides stability.",
+                prose(optimizer::SolveSettings::default().requirement_slack)
+            ),
+        )
+    } else {
+        (format!("cannot {goal}"), String::new())
+    };
     let mut message = format!(
-        "infeasible: the longitudinal mode cannot {goal} on cables of {cables}: \
+        "infeasible: the longitudinal mode {state} on cables of {cables}: \
          no spin changes it (spin does not enter Eq. 3) and even the best allowed wheel \
-         reaches a worst-case {what} of {} at D/W {}, cable {} {ft} (required {bound}).",
+         reaches a worst-case {what} of {} at D/W {}, cable {} {ft} (required {bound}).{why}",
         value_in_words(requirement.kind, diagnosis.best_value),
         prose(worst.drag_to_weight),
         prose(worst.cable_length),
@@ -241,6 +255,25 @@ fn and_list(items: &[String]) -> String {
 mod tests {
     use super::*;
     use crate::fixtures::{container, lateral_diagnosis, longitudinal_diagnosis};
+
+    #[test]
+    fn a_pitch_mode_stable_by_less_than_the_sizing_margin_is_not_called_unstable() {
+        let mut diagnosis = longitudinal_diagnosis();
+        diagnosis.best_value = 3e-10;
+        diagnosis.worst.value = 3e-10;
+        let message = diagnosis_message(&container(), &diagnosis);
+        assert!(
+            message.starts_with(
+                "infeasible: the longitudinal mode is too close to neutral on cables of 60–150 ft"
+            ),
+            "{message}"
+        );
+        assert!(
+            message.contains("η of 3.00e−10") && message.contains("sized as η ≥ 1.00e−9"),
+            "{message}"
+        );
+        assert!(!message.contains("cannot be stabilised"), "{message}");
+    }
 
     #[test]
     fn longitudinal_message_names_the_floor_and_the_shortest_cables() {

@@ -160,10 +160,18 @@ impl Sizing<'_> {
     /// requirement that comes closest to failing (each alone can be met,
     /// but not all of them together with the tip-speed limit).
     pub fn diagnose(&self) -> Diagnosis {
+        let slack = self.settings.requirement_slack;
+        // A Hurwitz bound of 0 is sized as `η ≥ slack` (see
+        // `Requirement::tightened`): a mode stable by less than that is one
+        // the solver keeps away from, so it fails as sized.
+        let unmet = |requirement: &Requirement, value: f64| {
+            !requirement.met_by(value)
+                || (requirement.kind == Kind::Hurwitz && requirement.value == 0.0 && value < slack)
+        };
         let longitudinal = &self.problem.stability.longitudinal.list;
         for requirement in longitudinal {
             let (best, wheel) = self.best_longitudinal(requirement);
-            if !requirement.met_by(requirement.express(best.value)) {
+            if unmet(requirement, requirement.express(best.value)) {
                 return self.diagnosis(Mode::Longitudinal, requirement, best, wheel);
             }
         }
@@ -171,7 +179,7 @@ impl Sizing<'_> {
         for requirement in &self.problem.stability.lateral.list {
             let (best, wheel) = self.best_lateral(requirement);
             let value = requirement.express(best.value);
-            if !requirement.met_by(value) {
+            if unmet(requirement, value) {
                 return self.diagnosis(Mode::Lateral, requirement, best, wheel);
             }
             // How far beyond its bound the best is, relative to the bound.
