@@ -76,6 +76,11 @@ impl ComplexInterval {
         self.re.square() + self.im.square()
     }
 
+    /// `|z|` over the rectangle.
+    pub fn modulus(&self) -> Interval {
+        self.norm_squared().sqrt()
+    }
+
     /// `1/z` over the rectangle (the whole plane when it holds 0).
     pub fn recip(&self) -> ComplexInterval {
         let n = self.norm_squared();
@@ -259,7 +264,7 @@ impl Expansion {
         let mut own = Interval::point(0.0);
         let mut others = Interval::point(0.0);
         for (j, term) in self.terms[..self.len].iter().enumerate() {
-            let size = term.norm_squared().sqrt() * power;
+            let size = term.modulus() * power;
             if j == k {
                 own = size;
             } else {

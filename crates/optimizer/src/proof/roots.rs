@@ -38,7 +38,7 @@ use super::search::{BoxTest, Cell, Enclosure, PointVerdict};
 
 /// The damping ratio's excess over `zeta` on a rectangle of roots.
 fn excess(root: &ComplexInterval, zeta: f64) -> Interval {
-    let modulus = root.norm_squared().sqrt();
+    let modulus = root.modulus();
     -root.re / modulus - Interval::point(zeta)
 }
 
@@ -148,7 +148,7 @@ impl Cluster {
     fn excess(&self, zeta: f64) -> Interval {
         let unknown = Interval::new(-1.0, 1.0) - Interval::point(zeta);
         let c = ComplexInterval::point(self.centre);
-        let modulus = c.norm_squared().sqrt();
+        let modulus = c.modulus();
         let q = Interval::point(self.radius) / modulus;
         if q.hi.is_nan() || q.hi >= 1.0 {
             return unknown;
@@ -280,7 +280,7 @@ fn cluster_radius(expansion: &Expansion, k: usize, most: f64) -> Option<f64> {
     if terms.len() <= k {
         return None;
     }
-    let size = |j: usize| terms[j].norm_squared().sqrt();
+    let size = |j: usize| terms[j].modulus();
     let lead = size(k).lo;
     if lead.is_nan() || lead <= 0.0 {
         return None;
@@ -547,7 +547,7 @@ impl<S: QuarticSource> RootTest<'_, S> {
 
     /// The box with a cluster of roots in one disc (with its mirror image)
     /// and the others in rectangles; the disc's bound has no gradient.
-    fn enclose_with_cluster(
+    fn enclose_clustered(
         &mut self,
         cell: &Cell,
         quartic: &BoxQuartic,
@@ -635,7 +635,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         if let Some(e) = self.enclose_singly(cell, &quartic, &upper_half(&roots)) {
             return Some(e);
         }
-        self.enclose_with_cluster(cell, &quartic, &roots)
+        self.enclose_clustered(cell, &quartic, &roots)
     }
 
     fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
