@@ -22,7 +22,9 @@
 //!   `p(λ − σ)`.
 //! * **Roots** ([`roots`]), for the damping ratio: each root enclosed by
 //!   Krawczyk's test over the whole box, its margin by the mean-value form
-//!   through `dλ/dx = −(∂p/∂x)(λ)/p'(λ)`. The rotated quartic's expanded
+//!   through `dλ/dx = −(∂p/∂x)(λ)/p'(λ)`; or one complex pair so, and the
+//!   other pair through the quadratic Vieta's formulas leave; or a cluster
+//!   of roots in one disc. The rotated quartic's expanded
 //!   conditions are tiny differences of large terms for a lightly damped
 //!   load; its roots are not.
 //!
@@ -305,6 +307,7 @@ impl Prover {
                     motion: None,
                     centre_verdict: None,
                     hardest: None,
+                    centre_roots: Vec::new(),
                 };
                 run(&mut test, whole, budget)
             }

@@ -23,6 +23,13 @@
 //! others no enclosure is tried, and such a box is split across the
 //! variable that moves the roots most in those terms.
 //!
+//! Where two complex pairs come close, the one that moves least across a
+//! box may be enclosed over it when the other cannot: the other pair is
+//! then the roots of the quadratic that Vieta's formulas give from the
+//! enclosed root and the coefficients, and its conditions (complex or real
+//! roots alike) are enclosed instead of its roots
+//! ([`BoxQuartic::push_partner_pair`]).
+//!
 //! Where roots come together (a pair turning real, a real root meeting
 //! such a pair, two pairs meeting) no rectangle isolates one of them; two
 //! or three are then held in one disc ([`Cluster`], by Pellet's test) whose
@@ -347,6 +354,31 @@ fn enclose_with_cluster<X>(
 /// shipped example).
 const MOST_MOTION: f64 = 0.15;
 
+/// Where no enclosure succeeded, a complex root's claim to direct the
+/// split counts its own motion plus this fraction of how far the family's
+/// slope at it varies across the box (relative): that variation, which
+/// the other roots' motion drives, holds back Krawczyk's contraction for
+/// this root too, and halving across the root's own motion does not
+/// reduce it. A heuristic that decides only how boxes are split, never a
+/// verdict: 0.25 took the fewest boxes over a set of sixteen fronts
+/// (0.1 cost a barely damped pitch mode 27 % more boxes, 0.5 the shipped
+/// example's damping front 30 %).
+const DEFLATE_SLOPE_WEIGHT: f64 = 0.25;
+
+/// How many halvings of a box bring a first-order motion `[δ, u]` (as in
+/// [`RootTest::motion`]) within [`MOST_MOTION`], each halving the larger
+/// part.
+fn halvings_to_enclose(motion: [f64; 2]) -> u32 {
+    let mut m = motion;
+    let mut count = 0;
+    while m[0] + m[1] > MOST_MOTION && count < 64 {
+        let k = if m[0] >= m[1] { 0 } else { 1 };
+        m[k] /= 2.0;
+        count += 1;
+    }
+    count
+}
+
 /// The least rectangle about a root's guess: a few thousand ulps wide.
 fn tight(_: usize, z: Complex<f64>) -> ComplexInterval {
     ComplexInterval::around(z, 1e-12 * z.norm().max(1e-300))
@@ -365,6 +397,12 @@ pub(crate) struct RootTest<'a, S: QuarticSource> {
     /// relative to its distance from the others, where all were enclosed
     /// at the centre: only a cluster holding it is tried over that box.
     pub hardest: Option<Complex<f64>>,
+    /// The centre's roots (Im ≥ 0) of the last box enclosed, where all
+    /// were enclosed at the centre: each one's rectangle there, its
+    /// first-order motion across the box by variable relative to its
+    /// distance from the others, and that motion with the variation of the
+    /// slope at it added ([`DEFLATE_SLOPE_WEIGHT`]).
+    pub centre_roots: Vec<(ComplexInterval, [f64; 2], [f64; 2])>,
 }
 
 /// The verdict on rectangles holding all of a quartic's roots, and on a
@@ -401,6 +439,8 @@ type BoxRoots = Vec<(ComplexInterval, Expansion, [Expansion; 2])>;
 /// and each variable's offset from the centre.
 struct BoxQuartic {
     centre: [Interval; 5],
+    /// The coefficients over the box.
+    over_box: [Interval; 5],
     gradients: [[Interval; 5]; 2],
     offsets: [Interval; 2],
 }
@@ -444,10 +484,10 @@ impl BoxQuartic {
         &self,
         e: &mut Enclosure,
         over_box: &BoxRoots,
-        at_centre: &[(ComplexInterval, Expansion, ())],
+        at_centre: &[ComplexInterval],
         zeta: f64,
     ) {
-        for ((root, family, gradients), (point, ..)) in over_box.iter().zip(at_centre) {
+        for ((root, family, gradients), point) in over_box.iter().zip(at_centre) {
             // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
             let inverse_slope = family.slope_over(*root).recip();
             let (dx, dy) = slope(root);
@@ -463,7 +503,110 @@ impl BoxQuartic {
     }
 }
 
+impl BoxQuartic {
+    /// The pair of roots left beside a complex root `W` (and `W̄`), over
+    /// the box: by Vieta's formulas they are the roots of
+    /// `λ² + bλ + c` with `b = a1/a0 + 2 Re W` and `c = a4/(a0 |W|²)`,
+    /// which lie in the sector of `zeta` exactly when `b > 0`, `c > 0` and
+    /// `b − 2ζ√c ≥ 0` (a complex pair has `ζ = b/(2√c)`; a real one is
+    /// negative, `ζ = 1`). Pushes those three conditions, each by the
+    /// mean-value form with its gradient through `dW/dx = −(∂p/∂x)/p'` on
+    /// `w`, the rectangle holding `W` over the box (`family` and
+    /// `gradients` its expansions); `w_centre` holds the centre's `W`.
+    fn push_partner_pair(
+        &self,
+        e: &mut Enclosure,
+        w: ComplexInterval,
+        family: &Expansion,
+        gradients: &[Expansion; 2],
+        w_centre: ComplexInterval,
+        zeta: f64,
+    ) {
+        let two = Interval::point(2.0);
+        let inverse_slope = family.slope_over(w).recip();
+        let dw: [ComplexInterval; 2] =
+            std::array::from_fn(|k| -(gradients[k].value_over(w) * inverse_slope));
+        // a_j / a0 and its gradient over the box.
+        let [a0, a1, .., a4] = self.over_box;
+        let [c0, c1, .., c4] = self.centre;
+        let ratio_gradient = |j: usize, aj: Interval| -> [Interval; 2] {
+            std::array::from_fn(|k| {
+                (self.gradients[k][j] * a0 - aj * self.gradients[k][0]) / a0.square()
+            })
+        };
+        let (g1, g4) = (ratio_gradient(1, a1), ratio_gradient(4, a4));
+        // b = a1/a0 + 2 Re W.
+        let b_centre = c1 / c0 + two * w_centre.re;
+        let b_box = a1 / a0 + two * w.re;
+        let b_gradient: [Interval; 2] = std::array::from_fn(|k| g1[k] + two * dw[k].re);
+        // c = a4/(a0 N), N = |W|².
+        let (n_centre, n_box) = (w_centre.norm_squared(), w.norm_squared());
+        let r_box = a4 / a0;
+        let c_centre = c4 / c0 / n_centre;
+        let c_box = r_box / n_box;
+        let c_gradient: [Interval; 2] = std::array::from_fn(|k| {
+            let dn = two * (w.re * dw[k].re + w.im * dw[k].im);
+            (g4[k] * n_box - r_box * dn) / n_box.square()
+        });
+        // g = b − 2ζ√c, its gradient ∇b − ζ∇c/√c (only where c > 0).
+        let z = Interval::point(zeta);
+        let root_box = c_box.sqrt();
+        let (g_centre, g_box, g_gradient) = if c_box.lo > 0.0 && c_centre.lo > 0.0 {
+            (
+                b_centre - two * z * c_centre.sqrt(),
+                b_box - two * z * root_box,
+                std::array::from_fn(|k| b_gradient[k] - z * c_gradient[k] / root_box),
+            )
+        } else {
+            (Interval::ENTIRE, Interval::ENTIRE, [Interval::ENTIRE; 2])
+        };
+        for (centre, natural, gradient) in [
+            (b_centre, b_box, b_gradient),
+            (c_centre, c_box, c_gradient),
+            (g_centre, g_box, g_gradient),
+        ] {
+            let mean_value = centre + gradient[0] * self.offsets[0] + gradient[1] * self.offsets[1];
+            e.push(natural.intersect(mean_value).unwrap_or(natural), gradient);
+        }
+    }
+}
+
 impl<S: QuarticSource> RootTest<'_, S> {
+    /// The box with one complex root `W` (and `W̄`) in a rectangle and the
+    /// other pair through Vieta's formulas ([`BoxQuartic::push_partner_pair`]):
+    /// where two pairs come close, the one that moves least across the box
+    /// may still be enclosed over it when the other cannot. The roots are
+    /// tried by their motion, least first.
+    fn enclose_deflated(&mut self, quartic: &BoxQuartic) -> Option<Enclosure> {
+        if quartic.centre.len() != 5 {
+            return None;
+        }
+        let mut candidates: Vec<&(ComplexInterval, [f64; 2], [f64; 2])> = self
+            .centre_roots
+            .iter()
+            .filter(|(point, ..)| point.im.lo > 0.0)
+            .collect();
+        candidates.sort_by(|a, b| (a.1[0] + a.1[1]).total_cmp(&(b.1[0] + b.1[1])));
+        for &&(point, motion, _) in &candidates {
+            if motion[0] + motion[1] > MOST_MOTION {
+                break;
+            }
+            let (family, gradients) = quartic.expand(point.mid());
+            let Some(w) = enclose_root_with(&family, &point) else {
+                continue;
+            };
+            if w.im.lo <= 0.0 {
+                continue;
+            }
+            // Bits 1 and 2: b > 0 and c > 0.
+            let mut e = Enclosure::new(0b110);
+            quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], self.zeta);
+            quartic.push_partner_pair(&mut e, w, &family, &gradients, point, self.zeta);
+            return Some(e);
+        }
+        None
+    }
+
     /// The box with every root in its own rectangle.
     fn enclose_singly(
         &mut self,
@@ -498,6 +641,16 @@ impl<S: QuarticSource> RootTest<'_, S> {
             c.iter()
                 .fold(Complex::new(0.0, 0.0), |acc, x| acc * z + x.mid())
         };
+        // d/dλ of the same polynomial at z.
+        let horner_slope = |c: &[Interval], z: Complex<f64>| {
+            let n = c.len() - 1;
+            c[..n]
+                .iter()
+                .enumerate()
+                .fold(Complex::new(0.0, 0.0), |acc, (j, x)| {
+                    acc * z + x.mid() * (n - j) as f64
+                })
+        };
         let mut motion = [0.0_f64; 2];
         let mut hardest = (0.0_f64, None);
         for (i, (&z, (_, expansion, ()))) in guesses.iter().zip(&at_centre).enumerate() {
@@ -512,18 +665,27 @@ impl<S: QuarticSource> RootTest<'_, S> {
                 .fold(f64::INFINITY, f64::min);
             let slope = expansion.slope_at_centre().mid().norm();
             let mut own = 0.0;
-            for ((moved, gradient), offset) in motion
+            let mut own_motion = [0.0; 2];
+            let mut with_slope = [0.0; 2];
+            for ((((moved, gradient), offset), mine), held) in motion
                 .iter_mut()
                 .zip(&quartic.gradients)
                 .zip(&quartic.offsets)
+                .zip(&mut own_motion)
+                .zip(&mut with_slope)
             {
                 let d = horner(gradient, z).norm() / slope * offset.mag() / separation;
                 *moved = moved.max(d);
+                let varies = horner_slope(gradient, z).norm() / slope * offset.mag();
+                *mine = d;
+                *held = d + DEFLATE_SLOPE_WEIGHT * varies;
                 own += d;
             }
             if own > hardest.0 {
                 hardest = (own, Some(z));
             }
+            self.centre_roots
+                .push((at_centre[i].0, own_motion, with_slope));
         }
         self.motion = Some(motion);
         self.hardest = hardest.1;
@@ -541,7 +703,8 @@ impl<S: QuarticSource> RootTest<'_, S> {
             |z| quartic.expand(z),
         )?;
         let mut e = Enclosure::new(0);
-        quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
+        let points: Vec<ComplexInterval> = at_centre.iter().map(|(b, ..)| *b).collect();
+        quartic.push_excesses(&mut e, &over_box, &points, self.zeta);
         Some(e)
     }
 
@@ -592,7 +755,8 @@ impl<S: QuarticSource> RootTest<'_, S> {
             };
             let disc = cluster.excess(self.zeta);
             let mut e = Enclosure::new(0);
-            quartic.push_excesses(&mut e, &over_box, &at_centre, self.zeta);
+            let points: Vec<ComplexInterval> = at_centre.iter().map(|(b, ..)| *b).collect();
+            quartic.push_excesses(&mut e, &over_box, &points, self.zeta);
             e.push(disc, [Interval::ENTIRE; 2]);
             if disc.lo < 0.0 {
                 fallback.get_or_insert(e);
@@ -614,6 +778,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         self.motion = None;
         self.centre_verdict = None;
         self.hardest = None;
+        self.centre_roots.clear();
         let (cd, cu) = cell.centre();
         let centre = self
             .source
@@ -625,6 +790,7 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
             .a;
         let quartic = BoxQuartic {
             centre,
+            over_box: over.map(|c| c.value),
             gradients: std::array::from_fn(|k| over.map(|c| c.gradient[k])),
             offsets: [
                 cell.delta - Interval::point(cd),
@@ -634,6 +800,22 @@ impl<S: QuarticSource> BoxTest for RootTest<'_, S> {
         let roots = approximate_roots(&centre)?;
         if let Some(e) = self.enclose_singly(cell, &quartic, &upper_half(&roots)) {
             return Some(e);
+        }
+        if let Some(e) = self.enclose_deflated(&quartic) {
+            return Some(e);
+        }
+        // Where the box must be split, halve it towards whichever looks
+        // fewer halvings away: all roots enclosed singly, or the complex
+        // root least held back (and through it its partner pair).
+        if let Some(motion) = self.motion
+            && let Some((_, _, least_moving)) = self
+                .centre_roots
+                .iter()
+                .filter(|(point, ..)| point.im.lo > 0.0)
+                .min_by(|a, b| (a.2[0] + a.2[1]).total_cmp(&(b.2[0] + b.2[1])))
+            && halvings_to_enclose(*least_moving) < halvings_to_enclose(motion)
+        {
+            self.motion = Some(*least_moving);
         }
         self.enclose_clustered(cell, &quartic, &roots)
     }
@@ -696,6 +878,95 @@ mod tests {
                 let z = centre + Complex::from_polar(disc.radius, angle);
                 let zeta = -z.re / z.norm();
                 proptest::prop_assert!(zeta >= bound.lo - 1e-12, "{zeta} below {bound:?} at {z}");
+            }
+        }
+    }
+
+    /// `q1(λ; x) q2(λ; x)` with `q1 = λ² + β(x)λ + γ(x)` and
+    /// `q2 = λ² + b(x)λ + c(x)`, each coefficient affine in `x` (`[value,
+    /// ∂/∂x0, ∂/∂x1]`), over the box `x ∈ [−h, h]²`: its coefficients at
+    /// the centre, over the box and their gradients, in interval arithmetic.
+    fn product_family(q1: [[f64; 3]; 2], q2: [[f64; 3]; 2], h: f64) -> BoxQuartic {
+        let coefficients = |x: [Dual<2>; 2]| {
+            let affine = |c: [f64; 3]| {
+                Dual::constant(Interval::point(c[0]))
+                    + Dual::constant(Interval::point(c[1])) * x[0]
+                    + Dual::constant(Interval::point(c[2])) * x[1]
+            };
+            let one = Dual::constant(Interval::point(1.0));
+            let (beta, gamma, b, c) = (affine(q1[0]), affine(q1[1]), affine(q2[0]), affine(q2[1]));
+            [
+                one,
+                beta + b,
+                gamma + beta * b + c,
+                beta * c + gamma * b,
+                gamma * c,
+            ]
+        };
+        let side = Interval::new(-h, h);
+        let over = coefficients([Dual::variable(0, side), Dual::variable(1, side)]);
+        let zero = Interval::point(0.0);
+        let centre = coefficients([Dual::variable(0, zero), Dual::variable(1, zero)]);
+        BoxQuartic {
+            centre: centre.map(|c| c.value),
+            over_box: over.map(|c| c.value),
+            gradients: std::array::from_fn(|k| over.map(|c| c.gradient[k])),
+            offsets: [side, side],
+        }
+    }
+
+    proptest::proptest! {
+        /// Where one complex pair of a product of two quadratics is
+        /// enclosed over a box, the conditions on the other pair that
+        /// Vieta's formulas give (`b > 0`, `c > 0`, `b − 2ζ√c ≥ 0`) and the
+        /// enclosed root's damping excess contain their true values, from
+        /// the quadratics themselves, at every sampled point of the box,
+        /// whether the other pair is complex or real.
+        #[test]
+        fn the_partner_pair_by_vietas_formulas_holds_its_true_conditions(
+            q1 in (-0.5..0.5_f64, -0.5..0.5_f64, 0.01..1.0_f64, -0.5..0.5_f64, 1.0..4.0_f64),
+            q2 in (0.01..3.0_f64, -0.5..0.5_f64, 0.1..4.0_f64, -0.5..0.5_f64, -0.5..0.5_f64),
+            (h, zeta) in (1e-4..0.05_f64, 0.0..0.5_f64),
+        ) {
+            // q1 has a complex pair: γ > β²/4 across the box.
+            let q1 = [[q1.2 * 0.5, q1.0, q1.1], [q1.4, q1.3, -q1.3]];
+            let q2 = [[q2.0, q2.1, q2.4], [q2.2, q2.3, q2.1]];
+            let quartic = product_family(q1, q2, h);
+            let (beta, gamma) = (q1[0][0], q1[1][0]);
+            let w0 = Complex::new(-beta / 2.0, (gamma - beta * beta / 4.0).sqrt());
+            let point = stability::complex_interval::enclose_root(&quartic.centre, w0, 1e-12);
+            proptest::prop_assume!(point.is_some());
+            let point = point.unwrap();
+            let (family, gradients) = quartic.expand(point.mid());
+            let w = enclose_root_with(&family, &point);
+            proptest::prop_assume!(w.is_some_and(|w| w.im.lo > 0.0));
+            let w = w.unwrap();
+            let mut e = Enclosure::new(0b110);
+            quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], zeta);
+            quartic.push_partner_pair(&mut e, w, &family, &gradients, point, zeta);
+            proptest::prop_assert_eq!(e.len, 4);
+            let at = |c: [f64; 3], x: [f64; 2]| c[0] + c[1] * x[0] + c[2] * x[1];
+            for i in 0..=4 {
+                for j in 0..=4 {
+                    let x = [h * (f64::from(i) / 2.0 - 1.0), h * (f64::from(j) / 2.0 - 1.0)];
+                    let (beta, gamma) = (at(q1[0], x), at(q1[1], x));
+                    let root = Complex::new(-beta / 2.0, (gamma - beta * beta / 4.0).sqrt());
+                    let (b, c) = (at(q2[0], x), at(q2[1], x));
+                    let truths = [
+                        -root.re / root.norm() - zeta,
+                        b,
+                        c,
+                        b - 2.0 * zeta * c.max(0.0).sqrt(),
+                    ];
+                    for (k, truth) in truths.into_iter().enumerate() {
+                        let range = e.ranges[k];
+                        let slack = 1e-12 * (1.0 + truth.abs());
+                        proptest::prop_assert!(
+                            range.lo - slack <= truth && truth <= range.hi + slack,
+                            "condition {k}: {truth} outside {range:?} at {x:?}"
+                        );
+                    }
+                }
             }
         }
     }
