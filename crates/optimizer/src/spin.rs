@@ -400,6 +400,12 @@ fn bracketed_root(c: &[f64], slope: &[f64], mut a: f64, mut b: f64, fa: f64) -> 
         }
         let d = horner(slope, x);
         let newton = x - fx / d;
+        // Newton converges from one side of a root, so the bracket need
+        // not shrink to rounding: a step within rounding of x ends it
+        // (without this the far end was bisected down, ~40 more steps).
+        if (newton - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
+            return x;
+        }
         x = if newton > a && newton < b {
             newton
         } else {
@@ -414,6 +420,46 @@ mod tests {
     use super::*;
     use crate::requirement::{Kind, Requirement};
     use model::{Scales, SlungLoad, WheelShape};
+
+    proptest::proptest! {
+        /// The real roots of a polynomial built from its roots (spread
+        /// over five decades, as spin boundaries are, with a leading
+        /// coefficient of any size and sign) are each found to within a
+        /// few ulps, and no others: Newton's iteration ends on a step
+        /// within rounding however far the bracket's other end.
+        #[test]
+        fn every_real_root_is_found_to_full_precision(
+            exponents in proptest::collection::vec(-4.0..1.0_f64, 1..=5),
+            lead in -20.0..20.0_f64,
+            negative in proptest::bool::ANY,
+        ) {
+            let mut roots: Vec<f64> = exponents.iter().map(|e| 10f64.powf(*e)).collect();
+            roots.sort_by(f64::total_cmp);
+            // Distinct roots: a double root splits no interval and is not
+            // reported.
+            proptest::prop_assume!(roots.windows(2).all(|w| w[1] > w[0] * (1.0 + 1e-3)));
+            let scale = if negative { -(10f64.powf(lead)) } else { 10f64.powf(lead) };
+            // Coefficients lowest power first of scale · Π (s − r).
+            let mut c = vec![scale];
+            for &r in &roots {
+                let mut next = vec![0.0; c.len() + 1];
+                for (k, &x) in c.iter().enumerate() {
+                    next[k + 1] += x;
+                    next[k] -= r * x;
+                }
+                c = next;
+            }
+            let mut out = [0.0; MAX_DEGREE];
+            let count = roots_between(&c, 0.0, 100.0, &mut out);
+            proptest::prop_assert_eq!(count, roots.len(), "{:?} from {:?}", &out[..count], roots);
+            for (found, &r) in out[..count].iter().zip(&roots) {
+                proptest::prop_assert!(
+                    (found - r).abs() <= 1e-9 * r,
+                    "{found} for the root {r} of {c:?}"
+                );
+            }
+        }
+    }
 
     fn setup(delta: f64, l: f64) -> (Inertias<f64>, FlightCondition, f64, Scales) {
         let system = SlungLoad::container_8x8x20();
