@@ -360,9 +360,10 @@ const MOST_MOTION: f64 = 0.15;
 /// the other roots' motion drives, holds back Krawczyk's contraction for
 /// this root too, and halving across the root's own motion does not
 /// reduce it. A heuristic that decides only how boxes are split, never a
-/// verdict: 0.25 took the fewest boxes over a set of sixteen fronts
-/// (0.1 cost a barely damped pitch mode 27 % more boxes, 0.5 the shipped
-/// example's damping front 30 %).
+/// verdict. Over sixteen fronts 0.25 took the fewest boxes in all (0.1
+/// cost a barely damped pitch mode 27 % more, 0.5 the shipped example's
+/// damping front 30 %); against no such split at all it costs the
+/// barely damped pitch fronts 2 to 4 % (fifth review).
 const DEFLATE_SLOPE_WEIGHT: f64 = 0.25;
 
 /// How many halvings of a box bring a first-order motion `[δ, u]` (as in
@@ -507,9 +508,9 @@ impl BoxQuartic {
     /// The pair of roots left beside a complex root `W` (and `W̄`), over
     /// the box: by Vieta's formulas they are the roots of
     /// `λ² + bλ + c` with `b = a1/a0 + 2 Re W` and `c = a4/(a0 |W|²)`,
-    /// which lie in the sector of `zeta` exactly when `b > 0`, `c > 0` and
+    /// which lie in the sector of `zeta` exactly when `b ≥ 0`, `c > 0` and
     /// `b − 2ζ√c ≥ 0` (a complex pair has `ζ = b/(2√c)`; a real one is
-    /// negative, `ζ = 1`). Pushes those three conditions, each by the
+    /// negative, `ζ = 1`, as then `b ≥ 2√c > 0`). Pushes those three conditions, each by the
     /// mean-value form with its gradient through `dW/dx = −(∂p/∂x)/p'` on
     /// `w`, the rectangle holding `W` over the box (`family` and
     /// `gradients` its expansions); `w_centre` holds the centre's `W`.
@@ -598,8 +599,10 @@ impl<S: QuarticSource> RootTest<'_, S> {
             if w.im.lo <= 0.0 {
                 continue;
             }
-            // Bits 1 and 2: b > 0 and c > 0.
-            let mut e = Enclosure::new(0b110);
+            // Bit 2: c > 0 (b ≥ 0 suffices: with c > 0 and b − 2ζ√c ≥ 0
+            // it makes b > 0 unless ζ = 0, where a pair on the imaginary
+            // axis meets the requirement).
+            let mut e = Enclosure::new(0b100);
             quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], self.zeta);
             quartic.push_partner_pair(&mut e, w, &family, &gradients, point, self.zeta);
             return Some(e);
@@ -918,7 +921,7 @@ mod tests {
     proptest::proptest! {
         /// Where one complex pair of a product of two quadratics is
         /// enclosed over a box, the conditions on the other pair that
-        /// Vieta's formulas give (`b > 0`, `c > 0`, `b − 2ζ√c ≥ 0`) and the
+        /// Vieta's formulas give (`b ≥ 0`, `c > 0`, `b − 2ζ√c ≥ 0`) and the
         /// enclosed root's damping excess contain their true values, from
         /// the quadratics themselves, at every sampled point of the box,
         /// whether the other pair is complex or real.
@@ -941,7 +944,7 @@ mod tests {
             let w = enclose_root_with(&family, &point);
             proptest::prop_assume!(w.is_some_and(|w| w.im.lo > 0.0));
             let w = w.unwrap();
-            let mut e = Enclosure::new(0b110);
+            let mut e = Enclosure::new(0b100);
             quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], zeta);
             quartic.push_partner_pair(&mut e, w, &family, &gradients, point, zeta);
             proptest::prop_assert_eq!(e.len, 4);
