@@ -299,12 +299,20 @@ fn real_roots<const N: usize>(p: &SpinPoly<N>) -> ([f64; N], usize) {
             }
         }
         degree => {
-            // Every root lies within Cauchy's bound 1 + max |ck/cd|.
+            // Every root lies within Fujiwara's bound,
+            // 2 max(|c_{d−k}/c_d|^{1/k}, the last term halved): unlike
+            // Cauchy's 1 + max |c_k/c_d| it scales with the roots, and a
+            // bracket ending far beyond the largest root costs Newton's
+            // iteration a step for each halving of the distance.
             let lead = c[degree].abs();
-            let bound = 1.0
-                + c[..degree]
-                    .iter()
-                    .fold(0.0_f64, |m, x| m.max(x.abs() / lead));
+            let bound = 2.0
+                * (1..=degree).fold(0.0_f64, |m, k| {
+                    let ratio = c[degree - k].abs() / lead;
+                    let ratio = if k == degree { 0.5 * ratio } else { ratio };
+                    m.max(ratio.powf(1.0 / k as f64))
+                });
+            // Rounding in the powers: a little beyond, never short of it.
+            let bound = bound * (1.0 + 1e-12) + f64::MIN_POSITIVE;
             let mut coeffs = [0.0; MAX_DEGREE + 1];
             coeffs[..=degree].copy_from_slice(&c[..=degree]);
             let mut roots = [0.0; MAX_DEGREE];
@@ -457,6 +465,19 @@ mod tests {
                     (found - r).abs() <= 1e-9 * r,
                     "{found} for the root {r} of {c:?}"
                 );
+            }
+            // The same through the bound on every root's size, above
+            // degree 2 (below it the closed forms answer).
+            if roots.len() > 2 {
+                let mut coeffs = [0.0; 6];
+                coeffs[..c.len()].copy_from_slice(&c);
+                let (found, count) = real_roots(&SpinPoly::<6> { coeffs });
+                let mut found = found[..count].to_vec();
+                found.sort_by(f64::total_cmp);
+                proptest::prop_assert_eq!(found.len(), roots.len(), "{:?} from {:?}", found, roots);
+                for (found, &r) in found.iter().zip(&roots) {
+                    proptest::prop_assert!((found - r).abs() <= 1e-9 * r, "{found} for {r} of {c:?}");
+                }
             }
         }
     }
