@@ -510,10 +510,11 @@ impl BoxQuartic {
     /// `λ² + bλ + c` with `b = a1/a0 + 2 Re W` and `c = a4/(a0 |W|²)`,
     /// which lie in the sector of `zeta` exactly when `b ≥ 0`, `c > 0` and
     /// `b − 2ζ√c ≥ 0` (a complex pair has `ζ = b/(2√c)`; a real one is
-    /// negative, `ζ = 1`, as then `b ≥ 2√c > 0`). Pushes those three conditions, each by the
-    /// mean-value form with its gradient through `dW/dx = −(∂p/∂x)/p'` on
-    /// `w`, the rectangle holding `W` over the box (`family` and
-    /// `gradients` its expansions); `w_centre` holds the centre's `W`.
+    /// negative, `ζ = 1`, as then `b ≥ 2√c > 0`). Pushes those three
+    /// conditions, each by the mean-value form with its gradient through
+    /// `dW/dx = −(∂p/∂x)/p'` on `w`, the rectangle holding `W` over the box
+    /// (`family` and `gradients` its expansions); `w_centre` holds the
+    /// centre's `W`.
     fn push_partner_pair(
         &self,
         e: &mut Enclosure,
@@ -578,10 +579,7 @@ impl<S: QuarticSource> RootTest<'_, S> {
     /// where two pairs come close, the one that moves least across the box
     /// may still be enclosed over it when the other cannot. The roots are
     /// tried by their motion, least first.
-    fn enclose_deflated(&mut self, quartic: &BoxQuartic) -> Option<Enclosure> {
-        if quartic.centre.len() != 5 {
-            return None;
-        }
+    fn enclose_deflated(&self, quartic: &BoxQuartic) -> Option<Enclosure> {
         let mut candidates: Vec<&(ComplexInterval, [f64; 2], [f64; 2])> = self
             .centre_roots
             .iter()
