@@ -432,9 +432,11 @@ mod tests {
     proptest::proptest! {
         /// The real roots of a polynomial built from its roots (spread
         /// over five decades, as spin boundaries are, with a leading
-        /// coefficient of any size and sign) are each found to within a
-        /// few ulps, and no others: Newton's iteration ends on a step
-        /// within rounding however far the bracket's other end.
+        /// coefficient of any size and sign) are each found to 1e-9
+        /// relative (the rounded coefficients' own roots are no closer
+        /// for roots that far apart), and no others: Newton's iteration
+        /// ends on a step within rounding however far the bracket's other
+        /// end.
         #[test]
         fn every_real_root_is_found_to_full_precision(
             exponents in proptest::collection::vec(-4.0..1.0_f64, 1..=5),
