@@ -908,7 +908,8 @@ fn a_barely_damped_pitch_mode_has_its_damping_proven() {
 /// lateral pair of every design turns from complex into two real roots,
 /// where no rectangle isolates either root. Every such proof used to end
 /// undecided, and the problem was called infeasible (first review); a disc
-/// about the real axis now holds the pair.
+/// about the real axis now holds the pair, or, beside an enclosed complex
+/// pair, the quadratic Vieta's formulas leave.
 #[test]
 fn a_pair_of_roots_turning_real_inside_the_envelope_has_its_damping_proven() {
     let lateral = [("damping", 0.27)];

@@ -485,23 +485,44 @@ impl BoxQuartic {
         &self,
         e: &mut Enclosure,
         over_box: &BoxRoots,
-        at_centre: &[ComplexInterval],
+        at_centre: impl IntoIterator<Item = ComplexInterval>,
         zeta: f64,
     ) {
         for ((root, family, gradients), point) in over_box.iter().zip(at_centre) {
-            // dλ/dx_k = −(∂p/∂x_k)(λ) / p'(λ) over the rectangle.
-            let inverse_slope = family.slope_over(*root).recip();
-            let (dx, dy) = slope(root);
-            let gradient: [Interval; 2] = std::array::from_fn(|k| {
-                let d = -(gradients[k].value_over(*root) * inverse_slope);
-                dx * d.re + dy * d.im
-            });
-            let natural = excess(root, zeta);
-            let mean_value =
-                excess(point, zeta) + gradient[0] * self.offsets[0] + gradient[1] * self.offsets[1];
-            e.push(natural.intersect(mean_value).unwrap_or(natural), gradient);
+            self.push_excess(e, *root, velocity(*root, family, gradients), point, zeta);
         }
     }
+
+    /// One root's damping excess over the box, by the mean-value form from
+    /// `point` (the centre's rectangle of the same root), with its gradient
+    /// through the root's `velocity` over `root`.
+    fn push_excess(
+        &self,
+        e: &mut Enclosure,
+        root: ComplexInterval,
+        velocity: [ComplexInterval; 2],
+        point: ComplexInterval,
+        zeta: f64,
+    ) {
+        let (dx, dy) = slope(&root);
+        let gradient: [Interval; 2] =
+            std::array::from_fn(|k| dx * velocity[k].re + dy * velocity[k].im);
+        let natural = excess(&root, zeta);
+        let mean_value =
+            excess(&point, zeta) + gradient[0] * self.offsets[0] + gradient[1] * self.offsets[1];
+        e.push(natural.intersect(mean_value).unwrap_or(natural), gradient);
+    }
+}
+
+/// `dλ/dx_k = −(∂p/∂x_k)(λ)/p'(λ)` over the rectangle `root`, for each
+/// variable, from the expansions of the box's polynomials and gradients.
+fn velocity(
+    root: ComplexInterval,
+    family: &Expansion,
+    gradients: &[Expansion; 2],
+) -> [ComplexInterval; 2] {
+    let inverse_slope = family.slope_over(root).recip();
+    std::array::from_fn(|k| -(gradients[k].value_over(root) * inverse_slope))
 }
 
 impl BoxQuartic {
@@ -512,22 +533,17 @@ impl BoxQuartic {
     /// `b − 2ζ√c ≥ 0` (a complex pair has `ζ = b/(2√c)`; a real one is
     /// negative, `ζ = 1`, as then `b ≥ 2√c > 0`). Pushes those three
     /// conditions, each by the mean-value form with its gradient through
-    /// `dW/dx = −(∂p/∂x)/p'` on `w`, the rectangle holding `W` over the box
-    /// (`family` and `gradients` its expansions); `w_centre` holds the
-    /// centre's `W`.
+    /// `dw`, `dW/dx` over `w` ([`velocity`]), the rectangle holding `W`
+    /// over the box; `w_centre` holds the centre's `W`.
     fn push_partner_pair(
         &self,
         e: &mut Enclosure,
         w: ComplexInterval,
-        family: &Expansion,
-        gradients: &[Expansion; 2],
+        dw: [ComplexInterval; 2],
         w_centre: ComplexInterval,
         zeta: f64,
     ) {
         let two = Interval::point(2.0);
-        let inverse_slope = family.slope_over(w).recip();
-        let dw: [ComplexInterval; 2] =
-            std::array::from_fn(|k| -(gradients[k].value_over(w) * inverse_slope));
         // a_j / a0 and its gradient over the box.
         let [a0, a1, .., a4] = self.over_box;
         let [c0, c1, .., c4] = self.centre;
@@ -601,8 +617,9 @@ impl<S: QuarticSource> RootTest<'_, S> {
             // it makes b > 0 unless ζ = 0, where a pair on the imaginary
             // axis meets the requirement).
             let mut e = Enclosure::new(0b100);
-            quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], self.zeta);
-            quartic.push_partner_pair(&mut e, w, &family, &gradients, point, self.zeta);
+            let dw = velocity(w, &family, &gradients);
+            quartic.push_excess(&mut e, w, dw, point, self.zeta);
+            quartic.push_partner_pair(&mut e, w, dw, point, self.zeta);
             return Some(e);
         }
         None
@@ -704,8 +721,12 @@ impl<S: QuarticSource> RootTest<'_, S> {
             |z| quartic.expand(z),
         )?;
         let mut e = Enclosure::new(0);
-        let points: Vec<ComplexInterval> = at_centre.iter().map(|(b, ..)| *b).collect();
-        quartic.push_excesses(&mut e, &over_box, &points, self.zeta);
+        quartic.push_excesses(
+            &mut e,
+            &over_box,
+            at_centre.iter().map(|(b, ..)| *b),
+            self.zeta,
+        );
         Some(e)
     }
 
@@ -756,8 +777,12 @@ impl<S: QuarticSource> RootTest<'_, S> {
             };
             let disc = cluster.excess(self.zeta);
             let mut e = Enclosure::new(0);
-            let points: Vec<ComplexInterval> = at_centre.iter().map(|(b, ..)| *b).collect();
-            quartic.push_excesses(&mut e, &over_box, &points, self.zeta);
+            quartic.push_excesses(
+                &mut e,
+                &over_box,
+                at_centre.iter().map(|(b, ..)| *b),
+                self.zeta,
+            );
             e.push(disc, [Interval::ENTIRE; 2]);
             if disc.lo < 0.0 {
                 fallback.get_or_insert(e);
@@ -943,8 +968,9 @@ mod tests {
             proptest::prop_assume!(w.is_some_and(|w| w.im.lo > 0.0));
             let w = w.unwrap();
             let mut e = Enclosure::new(0b100);
-            quartic.push_excesses(&mut e, &vec![(w, family, gradients)], &[point], zeta);
-            quartic.push_partner_pair(&mut e, w, &family, &gradients, point, zeta);
+            let dw = velocity(w, &family, &gradients);
+            quartic.push_excess(&mut e, w, dw, point, zeta);
+            quartic.push_partner_pair(&mut e, w, dw, point, zeta);
             proptest::prop_assert_eq!(e.len, 4);
             let at = |c: [f64; 3], x: [f64; 2]| c[0] + c[1] * x[0] + c[2] * x[1];
             for i in 0..=4 {
