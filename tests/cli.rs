@@ -327,6 +327,146 @@ fn a_lateral_margin_no_allowed_wheel_reaches_is_diagnosed_with_the_best_margin()
     assert!(stdout(&out).contains("lateral"));
 }
 
+/// A small SI load (found by the random-problems test) whose lateral mode
+/// needs a heavy wheel and whose pitch mode cannot carry one: the wheel's
+/// inertia adds to `B'`.
+const MODES_IN_CONFLICT: &str = r#"
+name = "modes in conflict"
+units = "si"
+[load]
+length = 1.610583984925992
+width = 0.48729712249083085
+height = 1.0994178854153511
+weight = 2224.1108
+[aero]
+reference_area = 0.2678715859889273
+reference_length = 1.971778723959991
+cd = 0.18362905409604377
+cl_alpha = -1.0
+cm_alpha = -0.6945502026297614
+cy_beta = -0.024164737797539804
+cn_beta = -0.00272320114558384
+air_density = 0.6125
+[envelope]
+drag_to_weight = [0.0064104470802838496, 0.015335539127356414]
+cable_length = [1.0, 2.2450861141058063]
+[wheel]
+shape = "ring"
+radius = [0.0009853930370575066, 0.09853930370575065]
+weight_fraction = [0.0, 0.5]
+max_tip_speed = 9.144000000000002
+[stability]
+lateral = { hurwitz = 0.0 }
+longitudinal = { hurwitz = 0.0 }
+"#;
+
+/// The worst η of `mode` over an 11 × 11 grid of the envelope.
+fn worst_on_grid(problem: &Problem, wheel: &Wheel, mode: Mode) -> f64 {
+    let env = &problem.envelope;
+    let mass = problem.system.mass(wheel);
+    let mut worst = f64::INFINITY;
+    for a in 0..=10 {
+        let delta = env.drag_to_weight.lo
+            + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 10.0;
+        let flight = problem.system.flight(delta);
+        for c in 0..=10 {
+            let l =
+                env.cable_length.lo + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 10.0;
+            let quartic = match mode {
+                Mode::Lateral => model::lateral_quartic(&mass, &flight, l),
+                Mode::Longitudinal => model::longitudinal_quartic(&mass, &flight, l),
+            };
+            worst = worst.min(quartic_eta(&quartic));
+        }
+    }
+    worst
+}
+
+#[test]
+fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
+    let dir = scratch("conflict");
+    let path = dir.join("conflict.toml");
+    std::fs::write(&path, MODES_IN_CONFLICT).unwrap();
+    let problem = Problem::from_file(&path).unwrap();
+
+    // Brute force over a grid of wheels: some reach a stable lateral mode,
+    // none of those with a stable pitch mode does.
+    let b = &problem.wheel;
+    let (mut best_any, mut best_within) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for i in 0..=20 {
+        let fraction =
+            b.weight_fraction.lo + (b.weight_fraction.hi - b.weight_fraction.lo) * i as f64 / 20.0;
+        for j in 0..=10 {
+            let radius = b.radius.lo + (b.radius.hi - b.radius.lo) * j as f64 / 10.0;
+            let at_rest = Wheel {
+                shape: b.shape,
+                fraction,
+                radius,
+                spin: 0.0,
+            };
+            let pitch_stable = worst_on_grid(&problem, &at_rest, Mode::Longitudinal) > 0.0;
+            for k in 0..=40 {
+                let wheel = Wheel {
+                    spin: b.max_tip_speed / radius * k as f64 / 40.0,
+                    ..at_rest
+                };
+                let lateral = worst_on_grid(&problem, &wheel, Mode::Lateral);
+                best_any = best_any.max(lateral);
+                if pitch_stable {
+                    best_within = best_within.max(lateral);
+                }
+            }
+        }
+    }
+    assert!(
+        best_any > 0.0 && best_within < 0.0,
+        "the test needs modes in conflict: best lateral η {best_any}, {best_within} with a \
+         stable pitch mode"
+    );
+
+    let out_dir = dir.join("out");
+    let out = run(&[
+        "solve",
+        path.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let doc = json(&out_dir.join("front.json"));
+    let diagnosis = &doc["diagnosis"];
+    assert_eq!(diagnosis["mode"], "lateral");
+    assert!(
+        diagnosis["best_margin"].as_f64().unwrap() < 0.0,
+        "{diagnosis}"
+    );
+    let conflict = &diagnosis["conflict"];
+    assert_eq!(conflict["mode"], "longitudinal", "{diagnosis}");
+    // The wheel it names fails the pitch mode where it says, and the best
+    // wheel named beside it does not fail it on the grid.
+    let wheel_of = |record: &serde_json::Value| Wheel {
+        shape: b.shape,
+        fraction: record["wheel_fraction"].as_f64().unwrap(),
+        radius: record["radius"].as_f64().unwrap(),
+        spin: record["spin_rate"].as_f64().unwrap(),
+    };
+    let conflicting = wheel_of(&conflict["wheel"]);
+    let mass = problem.system.mass(&conflicting);
+    let flight = problem
+        .system
+        .flight(conflict["drag_to_weight"].as_f64().unwrap());
+    let l = conflict["cable_length"].as_f64().unwrap();
+    assert!(quartic_eta(&model::longitudinal_quartic(&mass, &flight, l)) < 0.0);
+    assert!(worst_on_grid(&problem, &conflicting, Mode::Lateral) > 0.0);
+    let best = wheel_of(&diagnosis["best_wheel"]);
+    assert!(worst_on_grid(&problem, &best, Mode::Longitudinal) > 0.0);
+    let message = stdout(&out);
+    assert!(
+        message.contains("conflict") && message.contains("longitudinal"),
+        "{message}"
+    );
+}
+
 #[test]
 fn a_failed_solve_leaves_an_earlier_result_untouched() {
     let dir = scratch("keep");

@@ -615,6 +615,33 @@ fn check_diagnosis(problem: &Problem, diagnosis: &Diagnosis) -> Result<(), TestC
             && wheel.tip_speed() <= bounds.max_tip_speed * (1.0 + BOUND_TOLERANCE),
         "best wheel {wheel:?} outside the bounds {bounds:?}"
     );
+    if let Some(conflict) = &diagnosis.conflict {
+        // The lateral requirement is met only by wheels that fail a
+        // longitudinal one: the best of them fails it where it says.
+        prop_assert_eq!(diagnosis.mode, Mode::Lateral);
+        check_envelope_point(problem, "conflict worst case", &conflict.worst)?;
+        let required = conflict.requirement.value;
+        prop_assert_eq!(required, self::required(problem, Mode::Longitudinal));
+        let as_sized = if required == 0.0 {
+            SolveSettings::default().requirement_slack
+        } else {
+            required
+        };
+        let longitudinal = quartic(
+            problem,
+            &conflict.wheel,
+            Mode::Longitudinal,
+            conflict.worst.drag_to_weight,
+            conflict.worst.cable_length,
+        );
+        let eta = eq5_margin(&longitudinal);
+        prop_assert!(
+            eta.is_none_or(|eta| eta < as_sized + eta_rounding(&longitudinal)),
+            "the conflicting wheel {:?} meets the longitudinal requirement {required} \
+             where the diagnosis says it fails: η = {eta:?}",
+            conflict.wheel
+        );
+    }
     // `0` means "however short" down to the solver's scan, 1e-3 of the box.
     let load = &problem.system.load;
     let shortest_scanned = 1e-3 * load.length.max(load.width).max(load.height);

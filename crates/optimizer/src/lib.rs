@@ -22,7 +22,8 @@ pub mod solver;
 pub mod spin;
 
 pub use solver::{
-    Active, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info, ModeReport,
-    Optimality, PROOF_METHOD, Progress, Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Solution,
-    SolveError, SolveSettings, Status, Verdict, design_at_weight, lightest_design, solve,
+    Active, Conflict, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info,
+    ModeReport, Optimality, PROOF_METHOD, Progress, Proof, RequirementCheck, SAMPLED_METHOD,
+    Sampled, Solution, SolveError, SolveSettings, Status, Verdict, design_at_weight,
+    lightest_design, solve,
 };

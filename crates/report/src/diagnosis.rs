@@ -2,10 +2,10 @@
 //! by the command line, and the `diagnosis.message` of `front.json`.
 
 use model::Mode;
-use optimizer::Diagnosis;
 use optimizer::problem::{Problem, Range};
 use optimizer::requirement::{Kind, Requirement};
 use optimizer::shown::Shown;
+use optimizer::{Conflict, Diagnosis};
 
 use crate::text::prose;
 
@@ -15,6 +15,9 @@ use crate::text::prose;
 pub fn diagnosis_message(problem: &Problem, diagnosis: &Diagnosis) -> String {
     if let Some(axis) = diagnosis.coupled_axis {
         return coupled_shortfall(problem, diagnosis, axis);
+    }
+    if let Some(conflict) = &diagnosis.conflict {
+        return modes_in_conflict(problem, diagnosis, conflict);
     }
     match diagnosis.mode {
         Mode::Longitudinal => longitudinal_floor(problem, diagnosis),
@@ -174,6 +177,59 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
     )
 }
 
+/// The wheels that meet the lateral requirement fail a longitudinal one:
+/// the longitudinal mode sees the wheel's inertia (`B' = Bb + C1`, Eq. 3),
+/// the lateral mode its angular momentum too. Names both sides: how the
+/// best lateral wheel fails longitudinally, and the best lateral value of
+/// the wheels that do not.
+fn modes_in_conflict(problem: &Problem, diagnosis: &Diagnosis, conflict: &Conflict) -> String {
+    let units = problem.system.units;
+    let ft = units.length();
+    let wheel_in_words = |wheel: &model::Wheel| {
+        format!(
+            "wheel {} {}, radius {} {ft}, {} rad/s",
+            prose(wheel.fraction * problem.system.load.weight),
+            units.force(),
+            prose(wheel.radius),
+            prose(wheel.spin),
+        )
+    };
+    let lateral = &diagnosis.requirement;
+    let longitudinal = &conflict.requirement;
+    let (what, lwhat) = (lateral.kind.describe(), longitudinal.kind.describe());
+    // Stable, but by less than the margin a bound of 0 is sized with.
+    let sized = if longitudinal.kind == Kind::Hurwitz
+        && longitudinal.value == 0.0
+        && conflict.worst.value >= 0.0
+    {
+        format!(
+            " (a requirement of 0 is sized as η ≥ {})",
+            prose(optimizer::SolveSettings::default().requirement_slack)
+        )
+    } else {
+        String::new()
+    };
+    format!(
+        "infeasible: the lateral and longitudinal requirements conflict. The wheels that reach a \
+         lateral {what} {} fail the longitudinal {lwhat} {}{sized}: the best of them ({}) has a \
+         worst-case longitudinal {lwhat} of {} at D/W {}, cable {} {ft}, since the wheel's \
+         inertia adds to the pitch inertia (B' = Bb + C1, Eq. 3). Of the wheels that meet the \
+         longitudinal requirement, the best worst-case lateral {what} is {} ({}), at D/W {}, \
+         cable {} {ft}. Allow a higher tip speed (more angular momentum from the same inertia), \
+         or fly longer cables.",
+        bound_in_words(lateral),
+        bound_in_words(longitudinal),
+        wheel_in_words(&conflict.wheel),
+        value_in_words(longitudinal.kind, conflict.worst.value),
+        prose(conflict.worst.drag_to_weight),
+        prose(conflict.worst.cable_length),
+        value_in_words(lateral.kind, diagnosis.best_value),
+        wheel_in_words(&diagnosis.best_wheel),
+        prose(diagnosis.worst.drag_to_weight),
+        prose(diagnosis.worst.cable_length),
+    )
+}
+
 /// A requirement on the coupled motion that the search met with no
 /// wheel and axis: the closest it came, sampled. The search over the
 /// radius and the axis is not exhaustive, so the words claim no more.
@@ -254,7 +310,9 @@ fn and_list(items: &[String]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fixtures::{container, lateral_diagnosis, longitudinal_diagnosis};
+    use crate::fixtures::{
+        container, lateral_diagnosis, longitudinal_diagnosis, modes_in_conflict_diagnosis,
+    };
 
     #[test]
     fn a_pitch_mode_stable_by_less_than_the_sizing_margin_is_not_called_unstable() {
@@ -296,6 +354,22 @@ mod tests {
              worst-case lateral Hurwitz margin η any allowed wheel reaches is 0.004 (wheel \
              2000 lbf, radius 3.5 ft, 171 rad/s at the tip-speed limit), at D/W 0.03, cable 60 ft. \
              Allow a heavier wheel, a larger radius or a higher tip speed, or fly longer cables."
+        );
+    }
+
+    #[test]
+    fn conflicting_modes_name_both_wheels_and_both_requirements() {
+        let message = diagnosis_message(&container(), &modes_in_conflict_diagnosis());
+        assert_eq!(
+            message,
+            "infeasible: the lateral and longitudinal requirements conflict. The wheels that \
+             reach a lateral Hurwitz margin η ≥ 0.01 fail the longitudinal Hurwitz margin η ≥ 0: \
+             the best of them (wheel 2000 lbf, radius 3.5 ft, 171 rad/s) has a worst-case \
+             longitudinal Hurwitz margin η of \u{2212}0.02 at D/W 0.1, cable 60 ft, since the \
+             wheel's inertia adds to the pitch inertia (B' = Bb + C1, Eq. 3). Of the wheels that \
+             meet the longitudinal requirement, the best worst-case lateral Hurwitz margin η is \
+             0.004 (wheel 500 lbf, radius 3.5 ft, 171 rad/s), at D/W 0.03, cable 60 ft. Allow a \
+             higher tip speed (more angular momentum from the same inertia), or fly longer cables."
         );
     }
 }

@@ -9,7 +9,7 @@ use optimizer::envelope::EnvelopePoint;
 use optimizer::problem::Problem;
 use optimizer::requirement::{Kind, Requirement};
 use optimizer::{
-    Active, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Proof,
+    Active, Conflict, Diagnosis, FrontPoint, Info, ModeReport, Optimality, PROOF_METHOD, Proof,
     RequirementCheck, Solution, Status, Verdict,
 };
 
@@ -182,6 +182,7 @@ pub(crate) fn longitudinal_diagnosis() -> Diagnosis {
             ),
         ],
         coupled_axis: None,
+        conflict: None,
     }
 }
 
@@ -206,5 +207,30 @@ pub(crate) fn lateral_diagnosis() -> Diagnosis {
         },
         stable_cables: Vec::new(),
         coupled_axis: None,
+        conflict: None,
+    }
+}
+
+/// A lateral requirement met only by wheels that fail the longitudinal one.
+pub(crate) fn modes_in_conflict_diagnosis() -> Diagnosis {
+    let lateral = lateral_diagnosis();
+    Diagnosis {
+        best_wheel: Wheel {
+            fraction: 0.05,
+            ..lateral.best_wheel
+        },
+        conflict: Some(Box::new(Conflict {
+            requirement: Requirement {
+                kind: Kind::Hurwitz,
+                value: 0.0,
+            },
+            wheel: lateral.best_wheel,
+            worst: EnvelopePoint {
+                value: -0.02,
+                drag_to_weight: 0.1,
+                cable_length: 60.0,
+            },
+        })),
+        ..lateral
     }
 }

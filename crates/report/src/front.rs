@@ -9,8 +9,8 @@ use optimizer::problem::Problem;
 use optimizer::requirement::Kind;
 use optimizer::sensitivity::{CONSTRAINTS, front_slopes, requirement_name, slacks};
 use optimizer::{
-    Active, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, ModeReport, Optimality, Solution,
-    Status,
+    Active, Conflict, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, ModeReport, Optimality,
+    Solution, Status,
 };
 use serde::Serialize;
 
@@ -358,6 +358,38 @@ struct DiagnosisRecord {
     /// shortest stable cable is what the user can act on.
     #[serde(skip_serializing_if = "Option::is_none")]
     shortest_cable: Option<Vec<ShortestCableRecord>>,
+    /// Only when the lateral requirement is met by wheels that fail a
+    /// longitudinal one; `best_wheel` is then the best of those that do not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    conflict: Option<ConflictRecord>,
+}
+
+/// The longitudinal requirement the best lateral wheel fails, and where.
+#[derive(Serialize)]
+struct ConflictRecord {
+    mode: &'static str,
+    kind: &'static str,
+    required: f64,
+    margin: f64,
+    drag_to_weight: f64,
+    airspeed: f64,
+    cable_length: f64,
+    wheel: WheelRecord,
+}
+
+impl ConflictRecord {
+    fn new(problem: &Problem, conflict: &Conflict) -> Self {
+        ConflictRecord {
+            mode: Mode::Longitudinal.name(),
+            kind: conflict.requirement.kind.name(),
+            required: conflict.requirement.value,
+            margin: conflict.worst.value,
+            drag_to_weight: conflict.worst.drag_to_weight,
+            airspeed: problem.system.airspeed(conflict.worst.drag_to_weight),
+            cable_length: conflict.worst.cable_length,
+            wheel: WheelRecord::new(problem, &conflict.wheel),
+        }
+    }
 }
 
 /// A wheel with its weight and tip speed.
@@ -545,6 +577,10 @@ impl DiagnosisRecord {
             message: diagnosis_message(problem, diagnosis),
             best_wheel: WheelRecord::new(problem, wheel),
             shortest_cable,
+            conflict: diagnosis
+                .conflict
+                .as_ref()
+                .map(|c| ConflictRecord::new(problem, c)),
         }
     }
 }

@@ -338,6 +338,7 @@ fn diagnose(sizing: &CoupledSizing, set: &[sizing::Point]) -> Diagnosis {
         best_wheel: wheel,
         stable_cables: Vec::new(),
         coupled_axis: Some(axis.unit_vector()),
+        conflict: None,
     }
 }
 

@@ -9,10 +9,14 @@ use crate::margins::DesignMargins;
 use crate::requirement::{Kind, Requirement};
 
 use super::sizing::Sizing;
-use super::solution::Diagnosis;
+use super::solution::{Conflict, Diagnosis};
 
 /// Spins scanned per radius before the best is refined.
 const SPIN_SCAN: usize = 24;
+
+/// Weight fractions scanned per radius for the heaviest wheel that meets
+/// every longitudinal requirement.
+const FRACTION_SCAN: usize = 16;
 
 impl Sizing<'_> {
     /// The worst case over the envelope of the margin a requirement is
@@ -102,6 +106,64 @@ impl Sizing<'_> {
         best
     }
 
+    /// Whether a value in `requirement`'s terms fails it as sized: a
+    /// Hurwitz bound of 0 is sized as `η ≥ slack` (see
+    /// `Requirement::tightened`), so a mode stable by less than that is one
+    /// the solver keeps away from.
+    fn unmet(&self, requirement: &Requirement, value: f64) -> bool {
+        !requirement.met_by(value)
+            || (requirement.kind == Kind::Hurwitz
+                && requirement.value == 0.0
+                && value < self.settings.requirement_slack)
+    }
+
+    /// The first longitudinal requirement `wheel` fails, with where and by
+    /// how much (in the requirement's terms); `None` when it meets them all.
+    fn longitudinal_failure(&self, wheel: &Wheel) -> Option<(Requirement, EnvelopePoint)> {
+        self.problem
+            .stability
+            .longitudinal
+            .list
+            .iter()
+            .find_map(|requirement| {
+                let worst = self.worst_for(requirement, Mode::Longitudinal, wheel);
+                let value = requirement.express(worst.value);
+                self.unmet(requirement, value)
+                    .then_some((*requirement, EnvelopePoint { value, ..worst }))
+            })
+    }
+
+    /// The best lateral worst case of `requirement` over the wheels that
+    /// meet every longitudinal requirement: at each scanned radius, the
+    /// heaviest scanned weight fraction that meets them (the longitudinal
+    /// mode sees the wheel only through `B'`, so not its spin).
+    fn best_lateral_meeting_longitudinal(
+        &self,
+        requirement: &Requirement,
+    ) -> Option<(EnvelopePoint, Wheel)> {
+        let w = self.problem.wheel.weight_fraction;
+        let fraction = |k: usize| {
+            if k == FRACTION_SCAN {
+                w.hi
+            } else {
+                w.lo + (w.hi - w.lo) * k as f64 / FRACTION_SCAN as f64
+            }
+        };
+        self.radii(self.settings.radius_scan)
+            .iter()
+            .filter_map(|&r| {
+                (0..=FRACTION_SCAN)
+                    .rev()
+                    .map(fraction)
+                    .find(|&f| {
+                        self.longitudinal_failure(&self.wheel_at(f, r, 0.0))
+                            .is_none()
+                    })
+                    .map(|f| self.best_lateral_at(requirement, f, r))
+            })
+            .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
+    }
+
     /// The best lateral worst case of `requirement` over the allowed
     /// wheels: the heaviest (more mass, more angular momentum per unit of
     /// tip speed), each scanned radius, each spin.
@@ -152,36 +214,50 @@ impl Sizing<'_> {
             best_wheel: wheel,
             stable_cables,
             coupled_axis: None,
+            conflict: None,
         }
     }
 
     /// Why nothing is feasible: a longitudinal requirement no allowed `B'`
-    /// meets, else a lateral one no allowed wheel meets, else the lateral
-    /// requirement that comes closest to failing (each alone can be met,
-    /// but not all of them together with the tip-speed limit).
+    /// meets, else a lateral one no allowed wheel meets, else a lateral one
+    /// that only wheels failing a longitudinal requirement meet, else the
+    /// lateral requirement that comes closest to failing (each alone can be
+    /// met, but not all of them together with the tip-speed limit).
     pub fn diagnose(&self) -> Diagnosis {
-        let slack = self.settings.requirement_slack;
-        // A Hurwitz bound of 0 is sized as `η ≥ slack` (see
-        // `Requirement::tightened`): a mode stable by less than that is one
-        // the solver keeps away from, so it fails as sized.
-        let unmet = |requirement: &Requirement, value: f64| {
-            !requirement.met_by(value)
-                || (requirement.kind == Kind::Hurwitz && requirement.value == 0.0 && value < slack)
-        };
         let longitudinal = &self.problem.stability.longitudinal.list;
         for requirement in longitudinal {
             let (best, wheel) = self.best_longitudinal(requirement);
-            if unmet(requirement, requirement.express(best.value)) {
+            if self.unmet(requirement, requirement.express(best.value)) {
                 return self.diagnosis(Mode::Longitudinal, requirement, best, wheel);
             }
         }
         let mut closest: Option<(f64, Requirement, EnvelopePoint, Wheel)> = None;
         for requirement in &self.problem.stability.lateral.list {
-            let (best, wheel) = self.best_lateral(requirement);
-            let value = requirement.express(best.value);
-            if unmet(requirement, value) {
+            let (mut best, mut wheel) = self.best_lateral(requirement);
+            if self.unmet(requirement, requirement.express(best.value)) {
                 return self.diagnosis(Mode::Lateral, requirement, best, wheel);
             }
+            if let Some((failed, worst)) = self.longitudinal_failure(&wheel) {
+                // `None` only when no scanned wheel meets all the
+                // longitudinal requirements together (each alone can be
+                // met); the lateral best then stays as found.
+                if let Some((within, within_wheel)) =
+                    self.best_lateral_meeting_longitudinal(requirement)
+                {
+                    if self.unmet(requirement, requirement.express(within.value)) {
+                        return Diagnosis {
+                            conflict: Some(Box::new(Conflict {
+                                requirement: failed,
+                                wheel,
+                                worst,
+                            })),
+                            ..self.diagnosis(Mode::Lateral, requirement, within, within_wheel)
+                        };
+                    }
+                    (best, wheel) = (within, within_wheel);
+                }
+            }
+            let value = requirement.express(best.value);
             // How far beyond its bound the best is, relative to the bound.
             let room = if requirement.kind.larger_is_better() {
                 value / requirement.value.max(f64::MIN_POSITIVE)

@@ -34,9 +34,9 @@ use crate::problem::Problem;
 pub use settings::{SettingsError, SolveSettings};
 use sizing::Sizing;
 pub use solution::{
-    Active, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info, ModeReport,
-    Optimality, PROOF_METHOD, Proof, RequirementCheck, SAMPLED_METHOD, Sampled, Solution, Status,
-    Verdict,
+    Active, Conflict, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info,
+    ModeReport, Optimality, PROOF_METHOD, Proof, RequirementCheck, SAMPLED_METHOD, Sampled,
+    Solution, Status, Verdict,
 };
 
 /// The solver could not start.

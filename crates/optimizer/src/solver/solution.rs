@@ -322,6 +322,26 @@ pub struct Diagnosis {
     /// and `mode` means nothing): the spin axis of the best wheel, a unit
     /// vector in body axes.
     pub coupled_axis: Option<[f64; 3]>,
+    /// When wheels that meet this lateral requirement exist but each found
+    /// fails a longitudinal one: that requirement, and where the best of
+    /// them fails it. `best_value` and `best_wheel` are then the best over
+    /// the wheels that meet every longitudinal requirement.
+    pub conflict: Option<Box<Conflict>>,
+}
+
+/// Two requirements on different modes that no one wheel meets together:
+/// the lateral mode wants a wheel whose inertia the longitudinal mode,
+/// through `B' = Bb + C1` (Eq. 3), cannot take.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conflict {
+    /// The longitudinal requirement that fails.
+    pub requirement: Requirement,
+    /// The best wheel for the lateral requirement over all allowed wheels
+    /// (sampled).
+    pub wheel: Wheel,
+    /// Where in the envelope that wheel fails `requirement`, with its
+    /// longitudinal margin there, in the requirement's terms (sampled).
+    pub worst: EnvelopePoint,
 }
 
 impl Diagnosis {
