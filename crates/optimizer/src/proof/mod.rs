@@ -55,7 +55,7 @@ use crate::requirement::Region;
 
 use conditions::ConditionTest;
 use roots::RootTest;
-use search::{Cell, Search, Verdict};
+use search::{Cell, Node, Search, Verdict};
 
 /// Boxes a single proof may examine before it is declared undecided.
 pub const BOX_BUDGET: u64 = 20_000;
@@ -263,6 +263,28 @@ impl Prover {
         region: &Region,
         budget: u64,
     ) -> ProofReport {
+        self.prove_from(mode, design, region, budget, None).0
+    }
+
+    /// [`Prover::prove_within`], started on the boxes of `start` (a tiling
+    /// of this prover's envelope from an earlier proof) rather than on the
+    /// whole envelope; with the tiling this proof was completed on, when
+    /// it was proven on boxes of the whole envelope (not for `η`, which is
+    /// proven on the cable limits).
+    ///
+    /// A proof of a like design needs boxes about as fine. Started on them
+    /// it skips the coarser boxes above them, each of which failed after
+    /// every enclosure was tried, and it halves any that are still too
+    /// wide. Which boxes it starts on decides only its cost: it proves
+    /// each of them, and together they cover the envelope.
+    pub fn prove_from(
+        &self,
+        mode: Mode,
+        design: &EnclosedDesign,
+        region: &Region,
+        budget: u64,
+        start: Option<&Tiling>,
+    ) -> (ProofReport, Option<Tiling>) {
         let source = DesignQuartic {
             prover: self,
             design,
@@ -272,6 +294,15 @@ impl Prover {
             delta: self.delta,
             u: self.inverse_length,
         };
+        let root = [Node {
+            cell: whole,
+            leaves: 1,
+        }];
+        let recorded: &[Node] = match start {
+            Some(tiling) if tiling.whole == whole => &tiling.tree,
+            _ => &root,
+        };
+        let mut tiling = None;
         let (verdict, boxes) = match *region {
             // Each Hurwitz condition is affine in u, or (η − c) a ratio of
             // affine functions of u whose denominator a1a2a3 is positive
@@ -298,7 +329,9 @@ impl Prover {
             // are cheaper to enclose than its roots, and as sharp.
             Region::Decay { .. } => {
                 let mut test = ConditionTest::new(&source, *region);
-                run(&mut test, whole, budget)
+                let (verdict, boxes, cells) = run_from(&mut test, whole, recorded, budget);
+                tiling = cells;
+                (verdict, boxes)
             }
             Region::Sector { zeta } => {
                 let mut test = RootTest {
@@ -309,7 +342,9 @@ impl Prover {
                     hardest: None,
                     centre_roots: Vec::new(),
                 };
-                run(&mut test, whole, budget)
+                let (verdict, boxes, cells) = run_from(&mut test, whole, recorded, budget);
+                tiling = cells;
+                (verdict, boxes)
             }
         };
         let at = |cell: Cell| {
@@ -334,19 +369,51 @@ impl Prover {
                 }
             }
         };
-        ProofReport { outcome, boxes }
+        let tiling = tiling
+            .filter(|_| outcome == Outcome::Proven)
+            .map(|tree| Tiling { whole, tree });
+        (ProofReport { outcome, boxes }, tiling)
+    }
+}
+
+/// The boxes of a completed proof, as the tree of its halvings: its leaves
+/// tile the prover's envelope. Where a proof of a like design may start
+/// ([`Prover::prove_from`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tiling {
+    /// The envelope they tile.
+    whole: Cell,
+    /// In preorder, its root first.
+    tree: Vec<Node>,
+}
+
+impl Tiling {
+    /// How many boxes were proven without a split.
+    pub fn leaves(&self) -> usize {
+        self.tree.first().map_or(0, |root| root.leaves as usize)
     }
 }
 
 /// Proves the test on `cell` within `budget` boxes; widths are measured
 /// relative to `cell`.
 fn run<T: search::BoxTest>(test: &mut T, cell: Cell, budget: u64) -> (Verdict, u64) {
-    let mut search = Search {
-        test,
-        whole: cell,
-        boxes: 0,
-        budget,
-    };
+    let mut search = Search::new(test, cell, budget, false);
     let verdict = search.prove(cell);
     (verdict, search.boxes)
+}
+
+/// Proves the test on `whole` within `budget` boxes, along the tree
+/// `recorded` of an earlier proof on it (a single leaf: from scratch);
+/// with the tree of this proof when it was proven.
+fn run_from<T: search::BoxTest>(
+    test: &mut T,
+    whole: Cell,
+    recorded: &[Node],
+    budget: u64,
+) -> (Verdict, u64, Option<Vec<Node>>) {
+    let mut search = Search::new(test, whole, budget, true);
+    match search.prove_along(recorded, &mut 0) {
+        Verdict::Proven => (Verdict::Proven, search.boxes, search.tree),
+        other => (other, search.boxes, None),
+    }
 }

@@ -26,6 +26,22 @@ impl Cell {
     }
 }
 
+/// A box of a search tree kept in preorder: a leaf (`leaves == 1`), proven
+/// without a split, or one that was halved, followed by its two halves'
+/// subtrees (`2 · leaves − 1` nodes with it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Node {
+    pub cell: Cell,
+    pub leaves: u32,
+}
+
+/// A recorded box with at least this many leaves below it is tested
+/// before its halves are, at first: a design that needs coarser boxes
+/// than the recorded one is proven there, and the test costs one box
+/// against the many it may save. Smaller subtrees are entered without a
+/// test.
+const PROBED_LEAVES: u32 = 8;
+
 /// Most conditions a test may report on one box.
 pub(crate) const MAX_CONDITIONS: usize = 8;
 
@@ -110,9 +126,31 @@ pub(crate) struct Search<'t, T: BoxTest> {
     pub whole: Cell,
     pub boxes: u64,
     pub budget: u64,
+    /// When kept, the boxes the search examined, as a tree in preorder:
+    /// the boxes proven without a split are its leaves, and they tile the
+    /// cells the search was started on.
+    pub tree: Option<Vec<Node>>,
+    /// Leaves of `tree` so far.
+    pub leaves: u32,
+    /// Whether the search is inside a face of a box (whose proof stands
+    /// for the box's, and whose pieces tile nothing).
+    pub on_face: bool,
 }
 
-impl<T: BoxTest> Search<'_, T> {
+impl<'t, T: BoxTest> Search<'t, T> {
+    /// A search of `whole` within `budget` boxes, keeping its tree or not.
+    pub fn new(test: &'t mut T, whole: Cell, budget: u64, keep_tree: bool) -> Self {
+        Search {
+            test,
+            whole,
+            boxes: 0,
+            budget,
+            tree: keep_tree.then(Vec::new),
+            leaves: 0,
+            on_face: false,
+        }
+    }
+
     /// Proves the test's conditions on `cell`.
     pub fn prove(&mut self, cell: Cell) -> Verdict {
         if self.boxes >= self.budget {
@@ -125,7 +163,7 @@ impl<T: BoxTest> Search<'_, T> {
             None => Vec::new(),
         };
         if enclosure.is_some() && open.is_empty() {
-            return Verdict::Proven;
+            return self.proven(cell);
         }
         let (cd, cu) = cell.centre();
         match self.test.at_point(cd, cu) {
@@ -137,7 +175,13 @@ impl<T: BoxTest> Search<'_, T> {
         if let Some(e) = &enclosure
             && let Some(face) = self.monotone_face(&cell, e, &open)
         {
-            return self.prove(face);
+            let on_face = std::mem::replace(&mut self.on_face, true);
+            let verdict = self.prove(face);
+            self.on_face = on_face;
+            return match verdict {
+                Verdict::Proven => self.proven(cell),
+                other => other,
+            };
         }
         let relative = |w: f64, whole: f64| if whole > 0.0 { w / whole } else { 0.0 };
         let splittable = |x: Interval| {
@@ -193,11 +237,81 @@ impl<T: BoxTest> Search<'_, T> {
                 },
             ]
         };
+        let node = self.open(cell);
         for half in halves {
             match self.prove(half) {
                 Verdict::Proven => {}
                 other => return other,
             }
+        }
+        self.close(node);
+        Verdict::Proven
+    }
+
+    /// Proves the test on the cell at `recorded[*next]`, the root of a
+    /// subtree kept by an earlier search: its large boxes are tested, the
+    /// rest entered without a test, and each leaf searched afresh (so it is
+    /// halved if it is too wide for this test). Moves `next` past the
+    /// subtree.
+    pub fn prove_along(&mut self, recorded: &[Node], next: &mut usize) -> Verdict {
+        let Node { cell, leaves } = recorded[*next];
+        if leaves <= 1 {
+            *next += 1;
+            return self.prove(cell);
+        }
+        if leaves >= PROBED_LEAVES {
+            if self.boxes >= self.budget {
+                return Verdict::Undecided(cell);
+            }
+            self.boxes += 1;
+            let proven = self
+                .test
+                .enclose(&cell)
+                .is_some_and(|e| (0..e.len).all(|j| e.proven(j)));
+            if proven {
+                *next += 2 * leaves as usize - 1;
+                return self.proven(cell);
+            }
+            let (cd, cu) = cell.centre();
+            if self.test.at_point(cd, cu) == PointVerdict::Fails {
+                return Verdict::Refuted(Cell::point(cd, cu));
+            }
+        }
+        *next += 1;
+        let node = self.open(cell);
+        for _ in 0..2 {
+            match self.prove_along(recorded, next) {
+                Verdict::Proven => {}
+                other => return other,
+            }
+        }
+        self.close(node);
+        Verdict::Proven
+    }
+
+    /// A halved box's node in the tree, its leaves counted by [`Self::close`].
+    fn open(&mut self, cell: Cell) -> Option<(usize, u32)> {
+        if self.on_face {
+            return None;
+        }
+        let tree = self.tree.as_mut()?;
+        tree.push(Node { cell, leaves: 0 });
+        Some((tree.len() - 1, self.leaves))
+    }
+
+    fn close(&mut self, node: Option<(usize, u32)>) {
+        if let (Some((at, before)), Some(tree)) = (node, &mut self.tree) {
+            tree[at].leaves = self.leaves - before;
+        }
+    }
+
+    /// `cell` proven without a split: a leaf, unless it is part of a face.
+    fn proven(&mut self, cell: Cell) -> Verdict {
+        if !self.on_face
+            && let Some(tree) = &mut self.tree
+        {
+            tree.push(Node { cell, leaves: 1 });
+            self.leaves += 1;
         }
         Verdict::Proven
     }
@@ -257,4 +371,155 @@ fn most_variation(cell: &Cell, e: &Enclosure, open: &[usize]) -> Option<usize> {
     } else {
         1
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(δ − a)² + (u − b)² + c > 0` on `[0, 1]²`, expanded so that its
+    /// natural enclosure overestimates: it holds for `c > 0`, with boxes
+    /// finer near `(a, b)` the smaller `c` is, where no face is monotone.
+    struct Bowl {
+        c: f64,
+    }
+
+    const A: f64 = 0.3;
+    const B: f64 = 0.6;
+
+    impl BoxTest for Bowl {
+        fn enclose(&mut self, cell: &Cell) -> Option<Enclosure> {
+            let mut e = Enclosure::new(1);
+            let k = Interval::point;
+            let value = cell.delta.square() - cell.delta * k(2.0 * A) + cell.u.square()
+                - cell.u * k(2.0 * B)
+                + k(A * A + B * B + self.c);
+            let slope = |x: Interval, m: f64| x * k(2.0) - k(2.0 * m);
+            e.push(value, [slope(cell.delta, A), slope(cell.u, B)]);
+            Some(e)
+        }
+
+        fn at_point(&mut self, delta: f64, u: f64) -> PointVerdict {
+            let value = (delta - A).powi(2) + (u - B).powi(2) + self.c;
+            if value > 1e-12 {
+                PointVerdict::Holds
+            } else if value < -1e-12 {
+                PointVerdict::Fails
+            } else {
+                PointVerdict::Unknown
+            }
+        }
+    }
+
+    fn whole() -> Cell {
+        Cell {
+            delta: Interval::new(0.0, 1.0),
+            u: Interval::new(0.0, 1.0),
+        }
+    }
+
+    /// The search's verdict, boxes and kept tree, along `recorded` (or from
+    /// scratch).
+    fn search(c: f64, recorded: Option<&[Node]>) -> (Verdict, u64, Option<Vec<Node>>) {
+        let mut test = Bowl { c };
+        let mut search = Search::new(&mut test, whole(), 100_000, true);
+        let root = [Node {
+            cell: whole(),
+            leaves: 1,
+        }];
+        let verdict = search.prove_along(recorded.unwrap_or(&root), &mut 0);
+        (verdict, search.boxes, search.tree)
+    }
+
+    /// Checks that `tree` is a preorder tree of halvings whose leaves tile
+    /// the unit square; returns its leaves.
+    fn leaves_of(tree: &[Node]) -> Vec<Cell> {
+        fn walk(tree: &[Node], next: &mut usize, leaves: &mut Vec<Cell>) -> Cell {
+            let node = tree[*next];
+            *next += 1;
+            if node.leaves == 1 {
+                leaves.push(node.cell);
+                return node.cell;
+            }
+            let before = leaves.len();
+            let (a, b) = (walk(tree, next, leaves), walk(tree, next, leaves));
+            assert_eq!(node.leaves as usize, leaves.len() - before, "{node:?}");
+            // The halves are the box, split across one variable.
+            let hull = Cell {
+                delta: a.delta.hull(b.delta),
+                u: a.u.hull(b.u),
+            };
+            assert_eq!(hull, node.cell);
+            node.cell
+        }
+        let (mut next, mut leaves) = (0, Vec::new());
+        assert_eq!(walk(tree, &mut next, &mut leaves), whole());
+        assert_eq!(next, tree.len(), "nodes after the root's subtree");
+        let area: f64 = leaves.iter().map(|c| c.delta.width() * c.u.width()).sum();
+        assert!((area - 1.0).abs() < 1e-12, "leaves cover {area}");
+        leaves
+    }
+
+    #[test]
+    fn a_kept_tree_is_a_tiling_of_the_box_searched() {
+        let (verdict, boxes, tree) = search(0.01, None);
+        assert!(matches!(verdict, Verdict::Proven));
+        let tree = tree.expect("a proven search keeps its tree");
+        let leaves = leaves_of(&tree);
+        assert!(leaves.len() > 8, "the test needs a fine tiling");
+        // A box proven on a face takes more than one: one node.
+        assert!(
+            tree.len() as u64 <= boxes,
+            "{} nodes, {boxes} boxes",
+            tree.len()
+        );
+        // Every leaf is proven by a search of its own that never halves it.
+        for leaf in &leaves {
+            let mut test = Bowl { c: 0.01 };
+            let mut alone = Search::new(&mut test, whole(), 100_000, true);
+            assert!(matches!(alone.prove(*leaf), Verdict::Proven));
+            assert_eq!(alone.tree.unwrap().len(), 1, "{leaf:?} was halved");
+        }
+    }
+
+    #[test]
+    fn a_search_along_a_kept_tree_costs_less_and_keeps_a_tiling() {
+        let (_, scratch, tree) = search(0.01, None);
+        let tree = tree.unwrap();
+        let (verdict, along, again) = search(0.01, Some(&tree));
+        assert!(matches!(verdict, Verdict::Proven));
+        assert!(
+            along < scratch,
+            "{along} boxes along the tree, {scratch} from scratch"
+        );
+        assert!(along >= leaves_of(&tree).len() as u64);
+        leaves_of(&again.unwrap());
+    }
+
+    #[test]
+    fn a_search_along_a_tree_too_fine_for_it_proves_a_large_box() {
+        let (_, _, tree) = search(0.01, None);
+        // Provable on the whole square (the enclosure's excess is below 2):
+        // the root, with its many leaves, is tested first.
+        let (verdict, boxes, again) = search(2.0, Some(&tree.unwrap()));
+        assert!(matches!(verdict, Verdict::Proven));
+        assert_eq!(boxes, 1);
+        assert_eq!(leaves_of(&again.unwrap()), vec![whole()]);
+    }
+
+    #[test]
+    fn a_search_along_a_tree_still_refutes_what_fails() {
+        let (_, _, tree) = search(0.01, None);
+        let tree = tree.unwrap();
+        // Fails near (a, b) only, inside leaves the tree kept whole.
+        let (verdict, _, _) = search(-1e-3, Some(&tree));
+        let Verdict::Refuted(at) = verdict else {
+            panic!("not refuted");
+        };
+        let (delta, u) = at.centre();
+        assert!(
+            (delta - A).powi(2) + (u - B).powi(2) - 1e-3 < 0.0,
+            "refuted at ({delta}, {u})"
+        );
+    }
 }

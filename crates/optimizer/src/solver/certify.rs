@@ -11,7 +11,7 @@ use crate::problem::WheelBounds;
 use crate::proof::{EnclosedDesign, Outcome};
 use crate::requirement::{Kind, Requirement};
 
-use super::sizing::{Candidate, Sizing};
+use super::sizing::{Candidate, Sizing, Tilings};
 use super::solution::{
     Active, FrontPoint, ModeReport, PROOF_METHOD, Proof, RequirementCheck, Verdict,
 };
@@ -77,13 +77,17 @@ impl Sizing<'_> {
     /// The verdict on a requirement, with the tightest proven bound: proofs
     /// are tried just beyond the sampled worst case first, then at the
     /// requirement itself.
+    ///
+    /// Each proof starts on the tiling kept in `tilings` for the mode's
+    /// requirement `index`, and a proven one keeps its own there.
     pub fn check_requirement(
         &self,
         mode: Mode,
         design: &EnclosedDesign,
         margins: &DesignMargins,
-        requirement: &Requirement,
+        (index, requirement): (usize, &Requirement),
         worst: EnvelopePoint,
+        tilings: &Tilings,
     ) -> RequirementCheck {
         let verdict = |verdict| RequirementCheck {
             requirement: *requirement,
@@ -119,6 +123,8 @@ impl Sizing<'_> {
         }
         let tight = tries.len();
         tries.push(requirement.value);
+        let key = (mode, index);
+        let start = tilings.get(key);
         let mut boxes = 0;
         let mut last = None;
         let mut k = 0;
@@ -135,10 +141,15 @@ impl Sizing<'_> {
             } else {
                 crate::proof::BOX_BUDGET
             };
-            let report = self.prover.prove_within(mode, design, &region, budget);
+            let (report, tiling) =
+                self.prover
+                    .prove_from(mode, design, &region, budget, start.as_deref());
             self.record_proof(report.boxes);
             boxes += report.boxes;
             if report.proven() {
+                if let Some(tiling) = tiling {
+                    tilings.keep(key, tiling);
+                }
                 return verdict(Verdict::Proven(Proof {
                     method: PROOF_METHOD,
                     bound,
@@ -184,6 +195,7 @@ impl Sizing<'_> {
         wheel: &Wheel,
         inertias: &Inertias<f64>,
         s: f64,
+        tilings: &Tilings,
     ) -> ModeReport {
         let margins = DesignMargins::from_parts(&self.problem.system, *inertias, s);
         let [eta, decay_rate, damping] = self.mode_worst_cases(mode, &margins);
@@ -195,13 +207,20 @@ impl Sizing<'_> {
             damping,
             checks: Vec::new(),
         };
-        for requirement in &self.problem.stability.of(mode).list {
+        for (index, requirement) in self.problem.stability.of(mode).list.iter().enumerate() {
             // The worst case of t½ is that of σ.
             let worst = match requirement.kind {
                 Kind::HalfTime => report.decay_rate,
                 kind => report.worst(kind),
             };
-            let check = self.check_requirement(mode, &design, &margins, requirement, worst);
+            let check = self.check_requirement(
+                mode,
+                &design,
+                &margins,
+                (index, requirement),
+                worst,
+                tilings,
+            );
             report.checks.push(check);
         }
         report
@@ -211,10 +230,10 @@ impl Sizing<'_> {
     /// every requirement over the whole envelope. A requirement that fails
     /// gives the point where it does (`Err(Some(δ, l))`, to be learned); one
     /// that can neither be proven nor refuted gives `Err(None)`.
-    pub fn front_point(&self, c: &Candidate) -> Certified {
+    pub fn front_point(&self, c: &Candidate, tilings: &Tilings) -> Certified {
         let wheel = self.wheel(c);
-        let lateral = self.mode_report(Mode::Lateral, &wheel, &c.inertias, c.s);
-        let longitudinal = self.mode_report(Mode::Longitudinal, &wheel, &c.inertias, c.s);
+        let lateral = self.mode_report(Mode::Lateral, &wheel, &c.inertias, c.s, tilings);
+        let longitudinal = self.mode_report(Mode::Longitudinal, &wheel, &c.inertias, c.s, tilings);
         if let Some(check) = lateral
             .checks
             .iter()

@@ -115,7 +115,7 @@ impl Sizing<'_> {
         if self.sampled_check(set, c) {
             return Check::Learned;
         }
-        match self.front_point(c) {
+        match self.front_point(c, &self.tilings) {
             Ok(point) => Check::Holds(Box::new(point)),
             Err(Some((delta, l))) if self.learn(set, self.point_at_length(delta, l)) => {
                 Check::Learned

@@ -32,7 +32,7 @@ use std::time::Instant;
 use crate::problem::Problem;
 
 pub use settings::{SettingsError, SolveSettings};
-use sizing::Sizing;
+use sizing::{Sizing, Tilings};
 pub use solution::{
     Active, Conflict, CoupledCheck, CoupledReport, CoupledVerdict, Diagnosis, FrontPoint, Info,
     ModeReport, Optimality, PROOF_METHOD, Proof, RequirementCheck, SAMPLED_METHOD, Sampled,
@@ -139,6 +139,10 @@ pub fn solve(
     // sweep, with that point learned.
     let proven: Mutex<Vec<(usize, certify::Certified)>> =
         Mutex::new(vec![(0, Ok(lightest.point.clone()))]);
+    // Each proof starts from the boxes of the lightest design's (proven
+    // one at a time before the sweep): the sweep's proofs run in any
+    // order, so none keeps its own for another.
+    let tilings = sizing.tilings.frozen();
     let mut designs: Vec<(usize, f64, sizing::Candidate)> = Vec::new();
     let mut gaps: Vec<Option<f64>> = vec![lightest.best.gap];
     step();
@@ -164,9 +168,9 @@ pub fn solve(
             }
             last_energy = c.energy;
             designs.push((index, w, c));
-            let (sizing, proven, step) = (&sizing, &proven, &step);
+            let (sizing, proven, step, tilings) = (&sizing, &proven, &step, &tilings);
             scope.spawn(move |_| {
-                let point = sizing.front_point(&c);
+                let point = sizing.front_point(&c, tilings);
                 proven
                     .lock()
                     .expect("no panics hold the lock")
@@ -275,7 +279,8 @@ pub(crate) fn mode_reports(
     } else {
         0.0
     };
-    let lateral = sizing.mode_report(model::Mode::Lateral, wheel, &inertias, s);
-    let longitudinal = sizing.mode_report(model::Mode::Longitudinal, wheel, &inertias, s);
+    let tilings = Tilings::default();
+    let lateral = sizing.mode_report(model::Mode::Lateral, wheel, &inertias, s, &tilings);
+    let longitudinal = sizing.mode_report(model::Mode::Longitudinal, wheel, &inertias, s, &tilings);
     (lateral, longitudinal, info(&sizing, started, 0))
 }

@@ -7,13 +7,15 @@
 //! dimension, time `√(L/g)`. In them no weight or size a problem file
 //! accepts makes a product of coefficients overflow.
 
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 use model::family::{self, AeroConstants, Inertias};
-use model::{FlightCondition, Scales, Wheel};
+use model::{FlightCondition, Mode, Scales, Wheel};
 
 use crate::problem::Problem;
-use crate::proof::Prover;
+use crate::proof::{Prover, Tiling};
 use crate::requirement::Region;
 use crate::spin::{SpinSet, feasible_spins};
 
@@ -74,6 +76,45 @@ pub(crate) struct Sizing<'a> {
     pub evaluations: AtomicU64,
     pub proof_boxes: AtomicU64,
     pub proofs: AtomicU64,
+    /// The tilings the proofs of designs proven one at a time start from.
+    pub tilings: Tilings,
+}
+
+/// For each mode and requirement (its index in the mode's list), the tree
+/// of boxes of the last proof of it, where the next proof of it starts
+/// ([`crate::proof::Prover::prove_from`]). Proofs that run in no fixed
+/// order share a frozen copy, which keeps nothing, so that the boxes a
+/// proof starts from, and with them the boxes it counts, do not depend on
+/// how the threads ran.
+#[derive(Debug, Default)]
+pub(crate) struct Tilings {
+    kept: Mutex<HashMap<(Mode, usize), Arc<Tiling>>>,
+    frozen: bool,
+}
+
+impl Tilings {
+    pub fn get(&self, key: (Mode, usize)) -> Option<Arc<Tiling>> {
+        self.lock().get(&key).cloned()
+    }
+
+    /// Keeps `tiling` for the next proof of `key`, unless frozen.
+    pub fn keep(&self, key: (Mode, usize), tiling: Tiling) {
+        if !self.frozen {
+            self.lock().insert(key, Arc::new(tiling));
+        }
+    }
+
+    /// A copy of the tilings kept so far that keeps no more.
+    pub fn frozen(&self) -> Tilings {
+        Tilings {
+            kept: Mutex::new(self.lock().clone()),
+            frozen: true,
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<(Mode, usize), Arc<Tiling>>> {
+        self.kept.lock().expect("no panics hold the lock")
+    }
 }
 
 impl<'a> Sizing<'a> {
@@ -121,6 +162,7 @@ impl<'a> Sizing<'a> {
             evaluations: AtomicU64::new(0),
             proof_boxes: AtomicU64::new(0),
             proofs: AtomicU64::new(0),
+            tilings: Tilings::default(),
         }
     }
 
