@@ -467,6 +467,66 @@ fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
     );
 }
 
+/// Solves `text` into `dir/out`; the exit code and `front.json`.
+fn solve_text(dir: &Path, text: &str) -> (Option<i32>, serde_json::Value) {
+    let path = dir.join("problem.toml");
+    std::fs::write(&path, text).unwrap();
+    let out_dir = dir.join("out");
+    let out = run(&[
+        "solve",
+        path.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    (out.status.code(), json(&out_dir.join("front.json")))
+}
+
+#[test]
+fn a_lateral_requirement_no_wheel_meets_is_named_before_any_conflict() {
+    // The conflicting case, with a lateral η that only wheels failing the
+    // pitch mode reach and a damping ratio that no wheel reaches at all.
+    let text = MODES_IN_CONFLICT
+        .replace("max_tip_speed = 9.144000000000002", "max_tip_speed = 30.0")
+        .replace(
+            "lateral = { hurwitz = 0.0 }",
+            "lateral = { hurwitz = 0.001, damping = 0.003 }",
+        );
+    let (code, doc) = solve_text(&scratch("unreachable-first"), &text);
+    assert_eq!(code, Some(1));
+    let diagnosis = &doc["diagnosis"];
+    assert_eq!(diagnosis["kind"], "damping", "{diagnosis}");
+    assert!(diagnosis["best_margin"].as_f64().unwrap() < 0.003);
+    assert!(diagnosis.get("conflict").is_none(), "{diagnosis}");
+}
+
+#[test]
+fn a_conflict_names_the_longitudinal_requirement_that_binds() {
+    let si = std::fs::read_to_string(root().join("problems/container-si.toml")).unwrap();
+    let with = |longitudinal: &str| {
+        si.replace(
+            "lateral = { hurwitz = 0.01 }",
+            "lateral = { hurwitz = 0.0285 }",
+        )
+        .replace(
+            "longitudinal = { hurwitz = 0.0 }",
+            &format!("longitudinal = {{ {longitudinal} }}"),
+        )
+    };
+    // With the decay rate alone the lateral requirement is met: that one
+    // is not what conflicts.
+    let (code, doc) = solve_text(&scratch("binds-alone"), &with("decay_rate = 5.5e-6"));
+    assert_eq!((code, &doc["status"]), (Some(0), &serde_json::json!("optimal")));
+    let (code, doc) = solve_text(
+        &scratch("binds"),
+        &with("decay_rate = 5.5e-6, damping = 7.2e-6"),
+    );
+    assert_eq!(code, Some(1));
+    let conflict = &doc["diagnosis"]["conflict"];
+    assert_eq!(conflict["kind"], "damping", "{conflict}");
+    assert!(conflict["margin"].as_f64().unwrap() < 7.2e-6, "{conflict}");
+}
+
 #[test]
 fn a_failed_solve_leaves_an_earlier_result_untouched() {
     let dir = scratch("keep");

@@ -178,10 +178,11 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
 }
 
 /// The wheels that meet the lateral requirement fail a longitudinal one:
-/// the longitudinal mode sees the wheel's inertia (`B' = Bb + C1`, Eq. 3),
-/// the lateral mode its angular momentum too. Names both sides: how the
-/// best lateral wheel fails longitudinally, and the best lateral value of
-/// the wheels that do not.
+/// the longitudinal mode sees the wheel only through the pitch inertia
+/// `B' = Bb + C1` (Eq. 3), which the wheel's weight, taken from the box,
+/// and its radius change. Names both sides: how the best lateral wheel
+/// fails longitudinally, and the best lateral value of the wheels that do
+/// not, both as found by the search (sampled).
 fn modes_in_conflict(problem: &Problem, diagnosis: &Diagnosis, conflict: &Conflict) -> String {
     let units = problem.system.units;
     let ft = units.length();
@@ -209,14 +210,24 @@ fn modes_in_conflict(problem: &Problem, diagnosis: &Diagnosis, conflict: &Confli
     } else {
         String::new()
     };
+    // A higher tip speed helps only a wheel that is at it.
+    let max_tip_speed = problem.wheel.max_tip_speed;
+    let at_tip_limit =
+        (diagnosis.best_wheel.tip_speed() - max_tip_speed).abs() <= 1e-6 * max_tip_speed;
+    let advice = if at_tip_limit {
+        "Allow a higher tip speed (more angular momentum from the same wheel), relax one of the \
+         two requirements, or fly longer cables."
+    } else {
+        "Relax one of the two requirements, or fly longer cables."
+    };
     format!(
-        "infeasible: the lateral and longitudinal requirements conflict. The wheels that reach a \
-         lateral {what} {} fail the longitudinal {lwhat} {}{sized}: the best of them ({}) has a \
-         worst-case longitudinal {lwhat} of {} at D/W {}, cable {} {ft}, since the wheel's \
-         inertia adds to the pitch inertia (B' = Bb + C1, Eq. 3). Of the wheels that meet the \
-         longitudinal requirement, the best worst-case lateral {what} is {} ({}), at D/W {}, \
-         cable {} {ft}. Allow a higher tip speed (more angular momentum from the same inertia), \
-         or fly longer cables.",
+        "infeasible: the lateral and longitudinal requirements conflict. The wheels found to reach \
+         a lateral {what} {} fail the longitudinal {lwhat} {}{sized}: the best of them ({}) has \
+         a worst-case longitudinal {lwhat} of {} at D/W {}, cable {} {ft}. The longitudinal mode \
+         sees the wheel only through the pitch inertia B' = Bb + C1 (Eq. 3), which the wheel's \
+         weight, taken from the box, and its radius change. Of the wheels that meet the \
+         longitudinal requirements, the best worst-case lateral {what} found is {} ({}), at D/W \
+         {}, cable {} {ft}. {advice}",
         bound_in_words(lateral),
         bound_in_words(longitudinal),
         wheel_in_words(&conflict.wheel),
@@ -362,14 +373,28 @@ mod tests {
         let message = diagnosis_message(&container(), &modes_in_conflict_diagnosis());
         assert_eq!(
             message,
-            "infeasible: the lateral and longitudinal requirements conflict. The wheels that \
+            "infeasible: the lateral and longitudinal requirements conflict. The wheels found to \
              reach a lateral Hurwitz margin η ≥ 0.01 fail the longitudinal Hurwitz margin η ≥ 0: \
              the best of them (wheel 2000 lbf, radius 3.5 ft, 171 rad/s) has a worst-case \
-             longitudinal Hurwitz margin η of \u{2212}0.02 at D/W 0.1, cable 60 ft, since the \
-             wheel's inertia adds to the pitch inertia (B' = Bb + C1, Eq. 3). Of the wheels that \
-             meet the longitudinal requirement, the best worst-case lateral Hurwitz margin η is \
-             0.004 (wheel 500 lbf, radius 3.5 ft, 171 rad/s), at D/W 0.03, cable 60 ft. Allow a \
-             higher tip speed (more angular momentum from the same inertia), or fly longer cables."
+             longitudinal Hurwitz margin η of \u{2212}0.02 at D/W 0.1, cable 60 ft. The \
+             longitudinal mode sees the wheel only through the pitch inertia B' = Bb + C1 (Eq. 3), \
+             which the wheel's weight, taken from the box, and its radius change. Of the wheels \
+             that meet the longitudinal requirements, the best worst-case lateral Hurwitz margin η \
+             found is 0.004 (wheel 500 lbf, radius 3.5 ft, 171 rad/s), at D/W 0.03, cable 60 ft. \
+             Allow a higher tip speed (more angular momentum from the same wheel), relax one of \
+             the two requirements, or fly longer cables."
+        );
+    }
+
+    #[test]
+    fn a_conflict_below_the_tip_speed_limit_does_not_ask_for_a_higher_one() {
+        let mut diagnosis = modes_in_conflict_diagnosis();
+        diagnosis.best_wheel.spin *= 0.5;
+        let message = diagnosis_message(&container(), &diagnosis);
+        assert!(!message.contains("tip speed"), "{message}");
+        assert!(
+            message.ends_with("Relax one of the two requirements, or fly longer cables."),
+            "{message}"
         );
     }
 }

@@ -134,13 +134,17 @@ impl Sizing<'_> {
     }
 
     /// The best lateral worst case of `requirement` over the wheels that
-    /// meet every longitudinal requirement: at each scanned radius, the
-    /// heaviest scanned weight fraction that meets them (the longitudinal
-    /// mode sees the wheel only through `B'`, so not its spin).
+    /// meet every longitudinal requirement, with the longitudinal
+    /// requirement that binds there: at each scanned radius, the heaviest
+    /// weight fraction that meets them (the longitudinal mode sees the
+    /// wheel only through `B'`, so not its spin). That fraction is
+    /// bracketed on a scan and found by bisection, and the requirement
+    /// that binds is the one a slightly heavier wheel fails. `None` when no
+    /// scanned wheel meets every longitudinal requirement.
     fn best_lateral_meeting_longitudinal(
         &self,
         requirement: &Requirement,
-    ) -> Option<(EnvelopePoint, Wheel)> {
+    ) -> Option<(EnvelopePoint, Wheel, Option<Requirement>)> {
         let w = self.problem.wheel.weight_fraction;
         let fraction = |k: usize| {
             if k == FRACTION_SCAN {
@@ -149,17 +153,28 @@ impl Sizing<'_> {
                 w.lo + (w.hi - w.lo) * k as f64 / FRACTION_SCAN as f64
             }
         };
+        let failure = |f: f64, r: f64| self.longitudinal_failure(&self.wheel_at(f, r, 0.0));
         self.radii(self.settings.radius_scan)
             .iter()
             .filter_map(|&r| {
-                (0..=FRACTION_SCAN)
+                let k = (0..=FRACTION_SCAN)
                     .rev()
-                    .map(fraction)
-                    .find(|&f| {
-                        self.longitudinal_failure(&self.wheel_at(f, r, 0.0))
-                            .is_none()
-                    })
-                    .map(|f| self.best_lateral_at(requirement, f, r))
+                    .find(|&k| failure(fraction(k), r).is_none())?;
+                let (mut meets, mut fails) = (fraction(k), None);
+                if k < FRACTION_SCAN {
+                    let mut above = fraction(k + 1);
+                    let mut binding = failure(above, r).map(|(failed, _)| failed);
+                    while above - meets > 1e-9 * (w.hi - w.lo) {
+                        let mid = 0.5 * (meets + above);
+                        match failure(mid, r) {
+                            None => meets = mid,
+                            Some((failed, _)) => (above, binding) = (mid, Some(failed)),
+                        }
+                    }
+                    fails = binding;
+                }
+                let (best, wheel) = self.best_lateral_at(requirement, meets, r);
+                Some((best, wheel, fails))
             })
             .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
     }
@@ -231,20 +246,47 @@ impl Sizing<'_> {
                 return self.diagnosis(Mode::Longitudinal, requirement, best, wheel);
             }
         }
+        // Every requirement no allowed wheel meets alone comes first; then
+        // those that only wheels failing a longitudinal one meet.
+        let lateral: Vec<(Requirement, EnvelopePoint, Wheel)> = self
+            .problem
+            .stability
+            .lateral
+            .list
+            .iter()
+            .map(|requirement| {
+                let (best, wheel) = self.best_lateral(requirement);
+                (*requirement, best, wheel)
+            })
+            .collect();
+        if let Some((requirement, best, wheel)) = lateral
+            .iter()
+            .find(|(requirement, best, _)| self.unmet(requirement, requirement.express(best.value)))
+        {
+            return self.diagnosis(Mode::Lateral, requirement, *best, *wheel);
+        }
         let mut closest: Option<(f64, Requirement, EnvelopePoint, Wheel)> = None;
-        for requirement in &self.problem.stability.lateral.list {
-            let (mut best, mut wheel) = self.best_lateral(requirement);
-            if self.unmet(requirement, requirement.express(best.value)) {
-                return self.diagnosis(Mode::Lateral, requirement, best, wheel);
-            }
-            if let Some((failed, worst)) = self.longitudinal_failure(&wheel) {
+        for (requirement, mut best, mut wheel) in lateral {
+            let requirement = &requirement;
+            if let Some((first_failed, first_worst)) = self.longitudinal_failure(&wheel) {
                 // `None` only when no scanned wheel meets all the
                 // longitudinal requirements together (each alone can be
                 // met); the lateral best then stays as found.
-                if let Some((within, within_wheel)) =
+                if let Some((within, within_wheel, binding)) =
                     self.best_lateral_meeting_longitudinal(requirement)
                 {
                     if self.unmet(requirement, requirement.express(within.value)) {
+                        // The requirement that binds where the wheels that
+                        // meet them all end, when the best lateral wheel
+                        // fails it too; else the first it fails.
+                        let (failed, worst) = binding
+                            .and_then(|binding| {
+                                let worst = self.worst_for(&binding, Mode::Longitudinal, &wheel);
+                                let value = binding.express(worst.value);
+                                self.unmet(&binding, value)
+                                    .then_some((binding, EnvelopePoint { value, ..worst }))
+                            })
+                            .unwrap_or((first_failed, first_worst));
                         return Diagnosis {
                             conflict: Some(Box::new(Conflict {
                                 requirement: failed,
