@@ -516,7 +516,10 @@ fn a_conflict_names_the_longitudinal_requirement_that_binds() {
     // With the decay rate alone the lateral requirement is met: that one
     // is not what conflicts.
     let (code, doc) = solve_text(&scratch("binds-alone"), &with("decay_rate = 5.5e-6"));
-    assert_eq!((code, &doc["status"]), (Some(0), &serde_json::json!("optimal")));
+    assert_eq!(
+        (code, &doc["status"]),
+        (Some(0), &serde_json::json!("optimal"))
+    );
     let (code, doc) = solve_text(
         &scratch("binds"),
         &with("decay_rate = 5.5e-6, damping = 7.2e-6"),
@@ -525,6 +528,39 @@ fn a_conflict_names_the_longitudinal_requirement_that_binds() {
     let conflict = &doc["diagnosis"]["conflict"];
     assert_eq!(conflict["kind"], "damping", "{conflict}");
     assert!(conflict["margin"].as_f64().unwrap() < 7.2e-6, "{conflict}");
+}
+
+#[test]
+fn longitudinal_requirements_met_alone_but_not_together_are_a_conflict() {
+    let si = std::fs::read_to_string(root().join("problems/container-si.toml")).unwrap();
+    let with = |longitudinal: &str| {
+        si.replace(
+            "longitudinal = { hurwitz = 0.0 }",
+            &format!("longitudinal = {{ {longitudinal} }}"),
+        )
+    };
+    // Each alone is met: a heavy wheel gives the pitch mode its η, a
+    // light one its damping ratio.
+    for alone in ["hurwitz = 4.5e-5", "damping = 6.4e-6"] {
+        let (code, doc) = solve_text(&scratch("lon-alone"), &with(alone));
+        assert_eq!(code, Some(0), "{alone}: {}", doc["diagnosis"]);
+    }
+    let (code, doc) = solve_text(
+        &scratch("lon-pair"),
+        &with("hurwitz = 4.5e-5, damping = 6.4e-6"),
+    );
+    assert_eq!(code, Some(1));
+    let diagnosis = &doc["diagnosis"];
+    assert_eq!(diagnosis["mode"], "longitudinal", "{diagnosis}");
+    let required = diagnosis["required"].as_f64().unwrap();
+    assert!(
+        diagnosis["best_margin"].as_f64().unwrap() < required,
+        "{diagnosis}"
+    );
+    let conflict = &diagnosis["conflict"];
+    assert_eq!(conflict["mode"], "longitudinal", "{diagnosis}");
+    assert_ne!(conflict["kind"], diagnosis["kind"], "{diagnosis}");
+    assert!(conflict["margin"].as_f64().unwrap() < conflict["required"].as_f64().unwrap());
 }
 
 #[test]

@@ -186,18 +186,24 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
 fn modes_in_conflict(problem: &Problem, diagnosis: &Diagnosis, conflict: &Conflict) -> String {
     let units = problem.system.units;
     let ft = units.length();
-    let wheel_in_words = |wheel: &model::Wheel| {
+    // Spin does not enter the longitudinal mode, so a wheel that only it
+    // judges is named without one.
+    let wheel_in_words = |wheel: &model::Wheel, mode: Mode| {
+        let spin = match mode {
+            Mode::Lateral => format!(", {} rad/s", prose(wheel.spin)),
+            Mode::Longitudinal => String::new(),
+        };
         format!(
-            "wheel {} {}, radius {} {ft}, {} rad/s",
+            "wheel {} {}, radius {} {ft}{spin}",
             prose(wheel.fraction * problem.system.load.weight),
             units.force(),
             prose(wheel.radius),
-            prose(wheel.spin),
         )
     };
-    let lateral = &diagnosis.requirement;
+    let mode = diagnosis.mode;
+    let named = &diagnosis.requirement;
     let longitudinal = &conflict.requirement;
-    let (what, lwhat) = (lateral.kind.describe(), longitudinal.kind.describe());
+    let (what, lwhat) = (named.kind.describe(), longitudinal.kind.describe());
     // Stable, but by less than the margin a bound of 0 is sized with.
     let sized = if longitudinal.kind == Kind::Hurwitz
         && longitudinal.value == 0.0
@@ -210,32 +216,48 @@ fn modes_in_conflict(problem: &Problem, diagnosis: &Diagnosis, conflict: &Confli
     } else {
         String::new()
     };
-    // A higher tip speed helps only a wheel that is at it.
+    // A higher tip speed helps only a lateral wheel that is at it.
     let max_tip_speed = problem.wheel.max_tip_speed;
-    let at_tip_limit =
-        (diagnosis.best_wheel.tip_speed() - max_tip_speed).abs() <= 1e-6 * max_tip_speed;
-    let advice = if at_tip_limit {
+    let at_tip_limit = mode == Mode::Lateral
+        && (diagnosis.best_wheel.tip_speed() - max_tip_speed).abs() <= 1e-6 * max_tip_speed;
+    let advice = if mode == Mode::Longitudinal {
+        "Relax one of the two requirements, or change the range of cable lengths."
+    } else if at_tip_limit {
         "Allow a higher tip speed (more angular momentum from the same wheel), relax one of the \
          two requirements, or fly longer cables."
     } else {
         "Relax one of the two requirements, or fly longer cables."
     };
+    let (which, others) = match mode {
+        Mode::Lateral => (
+            "the lateral and longitudinal requirements conflict",
+            "the longitudinal requirements",
+        ),
+        Mode::Longitudinal => (
+            "two longitudinal requirements conflict",
+            "the other longitudinal requirement",
+        ),
+    };
+    let spin = match mode {
+        Mode::Lateral => "",
+        Mode::Longitudinal => ", and spin does not enter it",
+    };
+    let m = mode.name();
     format!(
-        "infeasible: the lateral and longitudinal requirements conflict. The wheels found to reach \
-         a lateral {what} {} fail the longitudinal {lwhat} {}{sized}: the best of them ({}) has \
-         a worst-case longitudinal {lwhat} of {} at D/W {}, cable {} {ft}. The longitudinal mode \
-         sees the wheel only through the pitch inertia B' = Bb + C1 (Eq. 3), which the wheel's \
-         weight, taken from the box, and its radius change. Of the wheels that meet the \
-         longitudinal requirements, the best worst-case lateral {what} found is {} ({}), at D/W \
-         {}, cable {} {ft}. {advice}",
-        bound_in_words(lateral),
+        "infeasible: {which}. The wheels found to reach a {m} {what} {} fail the longitudinal \
+         {lwhat} {}{sized}: the best of them ({}) has a worst-case longitudinal {lwhat} of {} at \
+         D/W {}, cable {} {ft}. The longitudinal mode sees the wheel only through the pitch \
+         inertia B' = Bb + C1 (Eq. 3), which the wheel's weight, taken from the box, and its \
+         radius change{spin}. Of the wheels that meet {others}, the best worst-case {m} {what} \
+         found is {} ({}), at D/W {}, cable {} {ft}. {advice}",
+        bound_in_words(named),
         bound_in_words(longitudinal),
-        wheel_in_words(&conflict.wheel),
+        wheel_in_words(&conflict.wheel, mode),
         value_in_words(longitudinal.kind, conflict.worst.value),
         prose(conflict.worst.drag_to_weight),
         prose(conflict.worst.cable_length),
-        value_in_words(lateral.kind, diagnosis.best_value),
-        wheel_in_words(&diagnosis.best_wheel),
+        value_in_words(named.kind, diagnosis.best_value),
+        wheel_in_words(&diagnosis.best_wheel, mode),
         prose(diagnosis.worst.drag_to_weight),
         prose(diagnosis.worst.cable_length),
     )
@@ -394,6 +416,34 @@ mod tests {
         assert!(!message.contains("tip speed"), "{message}");
         assert!(
             message.ends_with("Relax one of the two requirements, or fly longer cables."),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn conflicting_longitudinal_requirements_are_named_without_a_spin() {
+        let mut diagnosis = modes_in_conflict_diagnosis();
+        diagnosis.mode = Mode::Longitudinal;
+        diagnosis.requirement = Requirement {
+            kind: Kind::Damping,
+            value: 6.4e-6,
+        };
+        diagnosis.best_value = 6.0e-6;
+        let message = diagnosis_message(&container(), &diagnosis);
+        assert!(
+            message.starts_with(
+                "infeasible: two longitudinal requirements conflict. The wheels found to reach \
+                 a longitudinal damping ratio ≥ 6.4e−6 fail the longitudinal Hurwitz margin η ≥ 0"
+            ),
+            "{message}"
+        );
+        assert!(
+            !message.contains("rad/s") && !message.contains("tip speed"),
+            "{message}"
+        );
+        assert!(message.contains("spin does not enter it"), "{message}");
+        assert!(
+            message.ends_with("or change the range of cable lengths."),
             "{message}"
         );
     }

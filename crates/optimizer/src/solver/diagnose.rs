@@ -179,6 +179,61 @@ impl Sizing<'_> {
             .max_by(|a, b| a.0.value.total_cmp(&b.0.value))
     }
 
+    /// The best longitudinal worst case of `requirement` over the wheels
+    /// that meet `other` (another longitudinal requirement): on a scan of
+    /// weight fractions at each scanned radius, and at each end of the
+    /// wheels meeting `other` between two scanned fractions, found by
+    /// bisection. `None` when no scanned wheel meets `other`.
+    fn best_longitudinal_meeting(
+        &self,
+        requirement: &Requirement,
+        other: &Requirement,
+    ) -> Option<(EnvelopePoint, Wheel)> {
+        let w = self.problem.wheel.weight_fraction;
+        let fraction = |k: usize| {
+            if k == FRACTION_SCAN {
+                w.hi
+            } else {
+                w.lo + (w.hi - w.lo) * k as f64 / FRACTION_SCAN as f64
+            }
+        };
+        let meets = |f: f64, r: f64| {
+            let worst = self.worst_for(other, Mode::Longitudinal, &self.wheel_at(f, r, 0.0));
+            !self.unmet(other, other.express(worst.value))
+        };
+        let mut best: Option<(EnvelopePoint, Wheel)> = None;
+        for r in self.radii(self.settings.radius_scan) {
+            let scan: Vec<(f64, bool)> = (0..=FRACTION_SCAN)
+                .map(|k| (fraction(k), meets(fraction(k), r)))
+                .collect();
+            let mut candidates: Vec<f64> = scan.iter().filter(|s| s.1).map(|s| s.0).collect();
+            for pair in scan.windows(2) {
+                let [(f0, m0), (f1, m1)] = [pair[0], pair[1]];
+                if m0 == m1 {
+                    continue;
+                }
+                let (mut inside, mut outside) = if m0 { (f0, f1) } else { (f1, f0) };
+                while (outside - inside).abs() > 1e-9 * (w.hi - w.lo) {
+                    let mid = 0.5 * (inside + outside);
+                    if meets(mid, r) {
+                        inside = mid;
+                    } else {
+                        outside = mid;
+                    }
+                }
+                candidates.push(inside);
+            }
+            for f in candidates {
+                let wheel = self.wheel_at(f, r, 0.0);
+                let worst = self.worst_for(requirement, Mode::Longitudinal, &wheel);
+                if best.is_none_or(|b| worst.value > b.0.value) {
+                    best = Some((worst, wheel));
+                }
+            }
+        }
+        best
+    }
+
     /// The best lateral worst case of `requirement` over the allowed
     /// wheels: the heaviest (more mass, more angular momentum per unit of
     /// tip speed), each scanned radius, each spin.
@@ -234,16 +289,39 @@ impl Sizing<'_> {
     }
 
     /// Why nothing is feasible: a longitudinal requirement no allowed `B'`
-    /// meets, else a lateral one no allowed wheel meets, else a lateral one
+    /// meets, else one that only wheels failing another longitudinal one
+    /// meet, else a lateral one no allowed wheel meets, else a lateral one
     /// that only wheels failing a longitudinal requirement meet, else the
     /// lateral requirement that comes closest to failing (each alone can be
     /// met, but not all of them together with the tip-speed limit).
     pub fn diagnose(&self) -> Diagnosis {
         let longitudinal = &self.problem.stability.longitudinal.list;
+        let mut bests = Vec::new();
         for requirement in longitudinal {
             let (best, wheel) = self.best_longitudinal(requirement);
             if self.unmet(requirement, requirement.express(best.value)) {
                 return self.diagnosis(Mode::Longitudinal, requirement, best, wheel);
+            }
+            bests.push((requirement, wheel));
+        }
+        // Longitudinal requirements each met by some wheel, but not by one
+        // wheel together.
+        for (requirement, wheel) in bests {
+            let Some((other, worst)) = self.longitudinal_failure(&wheel) else {
+                continue;
+            };
+            if let Some((within, within_wheel)) =
+                self.best_longitudinal_meeting(requirement, &other)
+                && self.unmet(requirement, requirement.express(within.value))
+            {
+                return Diagnosis {
+                    conflict: Some(Box::new(Conflict {
+                        requirement: other,
+                        wheel,
+                        worst,
+                    })),
+                    ..self.diagnosis(Mode::Longitudinal, requirement, within, within_wheel)
+                };
             }
         }
         // Every requirement no allowed wheel meets alone comes first; then
