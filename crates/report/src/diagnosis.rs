@@ -147,11 +147,15 @@ fn lateral_shortfall(problem: &Problem, diagnosis: &Diagnosis) -> String {
     let alone = if !requirement.met_by(diagnosis.best_value) {
         ""
     } else if problem.stability.lateral.list.len() > 1 {
-        " Each lateral requirement can be met alone, but not all of them together."
+        " Each lateral requirement can be met alone where it was sampled, but no design was \
+         found that meets all of them together and every longitudinal one, proven over the \
+         whole envelope."
     } else {
-        " That wheel meets it where it was sampled, but no design could be proven to meet it \
-         over the whole envelope: its spin window is too narrow for a design placed in \
-         it to be proven, or its margin is within rounding of the requirement."
+        // The proof that stayed undecided may be either mode's.
+        " That wheel meets it where it was sampled, but no design was found that meets every \
+         requirement of both modes, proven over the whole envelope: a proof stays undecided \
+         where a margin is within rounding of its requirement, or where a spin window is too \
+         narrow for a design placed in it."
     };
     // When the best wheel reaches this requirement where it was sampled,
     // what fails is meeting it with the others, or proving it.
