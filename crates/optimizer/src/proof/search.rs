@@ -36,10 +36,13 @@ pub(crate) struct Node {
 }
 
 /// A recorded box with at least this many leaves below it is tested
-/// before its halves are, at first: a design that needs coarser boxes
-/// than the recorded one is proven there, and the test costs one box
-/// against the many it may save. Smaller subtrees are entered without a
-/// test.
+/// before its halves are: a design that needs coarser boxes than the
+/// recorded one is proven there, and the test costs one box against the
+/// many it may save. Smaller subtrees are entered without a test, until
+/// one such test proves its box: the design is then coarser than the
+/// recorded one, and from there on every recorded box with two leaves or
+/// more is tested first (a front whose later designs are easier than the
+/// first paid up to half as many boxes again without this).
 const PROBED_LEAVES: u32 = 8;
 
 /// Most conditions a test may report on one box.
@@ -132,6 +135,9 @@ pub(crate) struct Search<'t, T: BoxTest> {
     pub tree: Option<Vec<Node>>,
     /// Leaves of `tree` so far.
     pub leaves: u32,
+    /// Recorded boxes with at least this many leaves are tested first
+    /// ([`PROBED_LEAVES`], then 2).
+    pub probed_leaves: u32,
     /// Whether the search is inside a face of a box (whose proof stands
     /// for the box's, and whose pieces tile nothing).
     pub on_face: bool,
@@ -147,6 +153,7 @@ impl<'t, T: BoxTest> Search<'t, T> {
             budget,
             tree: keep_tree.then(Vec::new),
             leaves: 0,
+            probed_leaves: PROBED_LEAVES,
             on_face: false,
         }
     }
@@ -259,7 +266,7 @@ impl<'t, T: BoxTest> Search<'t, T> {
             *next += 1;
             return self.prove(cell);
         }
-        if leaves >= PROBED_LEAVES {
+        if leaves >= self.probed_leaves {
             if self.boxes >= self.budget {
                 return Verdict::Undecided(cell);
             }
@@ -269,6 +276,7 @@ impl<'t, T: BoxTest> Search<'t, T> {
                 .enclose(&cell)
                 .is_some_and(|e| (0..e.len).all(|j| e.proven(j)));
             if proven {
+                self.probed_leaves = 2;
                 *next += 2 * leaves as usize - 1;
                 return self.proven(cell);
             }

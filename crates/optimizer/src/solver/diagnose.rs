@@ -162,16 +162,12 @@ impl Sizing<'_> {
                     .find(|&k| failure(fraction(k), r).is_none())?;
                 let (mut meets, mut fails) = (fraction(k), None);
                 if k < FRACTION_SCAN {
-                    let mut above = fraction(k + 1);
-                    let mut binding = failure(above, r).map(|(failed, _)| failed);
-                    while above - meets > 1e-9 * (w.hi - w.lo) {
-                        let mid = 0.5 * (meets + above);
-                        match failure(mid, r) {
-                            None => meets = mid,
-                            Some((failed, _)) => (above, binding) = (mid, Some(failed)),
-                        }
-                    }
-                    fails = binding;
+                    let above = fraction(k + 1);
+                    let first = failure(above, r).map(|(failed, _)| failed);
+                    let (edge, last) = boundary(meets, above, w.hi - w.lo, |f| {
+                        failure(f, r).map(|(failed, _)| failed)
+                    });
+                    (meets, fails) = (edge, last.or(first));
                 }
                 let (best, wheel) = self.best_lateral_at(requirement, meets, r);
                 Some((best, wheel, fails))
@@ -212,16 +208,11 @@ impl Sizing<'_> {
                 if m0 == m1 {
                     continue;
                 }
-                let (mut inside, mut outside) = if m0 { (f0, f1) } else { (f1, f0) };
-                while (outside - inside).abs() > 1e-9 * (w.hi - w.lo) {
-                    let mid = 0.5 * (inside + outside);
-                    if meets(mid, r) {
-                        inside = mid;
-                    } else {
-                        outside = mid;
-                    }
-                }
-                candidates.push(inside);
+                let (inside, outside) = if m0 { (f0, f1) } else { (f1, f0) };
+                let (edge, _) = boundary(inside, outside, w.hi - w.lo, |f| {
+                    (!meets(f, r)).then_some(())
+                });
+                candidates.push(edge);
             }
             for f in candidates {
                 let wheel = self.wheel_at(f, r, 0.0);
@@ -405,10 +396,67 @@ impl Sizing<'_> {
     }
 }
 
+/// Bisects between `inside`, which meets a test, and `outside`, which
+/// `fails` (`Some` of why) for, to within `1e-9 · scale` or to adjacent
+/// doubles: the last point found to meet it, and why the last point found
+/// not to failed (`None` when bisection found none).
+fn boundary<F>(
+    mut inside: f64,
+    mut outside: f64,
+    scale: f64,
+    mut fails: impl FnMut(f64) -> Option<F>,
+) -> (f64, Option<F>) {
+    let mut why = None;
+    // 64 halvings reach adjacent doubles from any two finite ones.
+    for _ in 0..64 {
+        let mid = 0.5 * (inside + outside);
+        if (outside - inside).abs() <= 1e-9 * scale || mid == inside || mid == outside {
+            break;
+        }
+        match fails(mid) {
+            None => inside = mid,
+            Some(reason) => (outside, why) = (mid, Some(reason)),
+        }
+    }
+    (inside, why)
+}
+
 /// The grid of the root-based margins, which cost more than `η`.
 fn coarse() -> GridSize {
     GridSize {
         drag_to_weight: 9,
         cable_length: 5,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::boundary;
+
+    #[test]
+    fn bisection_finds_the_edge_and_why_beyond_it_fails() {
+        let edge = 0.3;
+        let (found, why) = boundary(0.0, 1.0, 1.0, |f| (f > edge).then_some(f));
+        assert!(found <= edge && edge - found <= 1e-9, "{found}");
+        assert!(why.is_some_and(|f| f > edge && f - edge <= 2e-9));
+        // Either way round.
+        let (found, _) = boundary(1.0, 0.0, 1.0, |f| (f < edge).then_some(()));
+        assert!(found >= edge && found - edge <= 1e-9, "{found}");
+    }
+
+    #[test]
+    fn bisection_between_adjacent_doubles_ends() {
+        // A range so narrow that 1e-9 of it is below the spacing of the
+        // doubles there: it once looped for ever.
+        let (lo, hi) = (0.15336891, 0.15336892);
+        let mut calls = 0;
+        let (found, _) = boundary(lo, hi, hi - lo, |f| {
+            calls += 1;
+            (f > lo).then_some(())
+        });
+        assert_eq!(found, lo);
+        assert!(calls <= 64, "{calls} tests");
+        let (found, why) = boundary(lo, lo.next_up(), 1e-30, |_| Some(()));
+        assert_eq!((found, why), (lo, None));
     }
 }
