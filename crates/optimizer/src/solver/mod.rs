@@ -180,7 +180,11 @@ pub fn solve(
         }
     });
     let mut points: Vec<(usize, FrontPoint)> = Vec::new();
-    for (index, result) in proven.into_inner().expect("no panics hold the lock") {
+    // Repaired in the sweep's order, not the order the threads finished
+    // in: each repair's proofs keep their boxes for the next.
+    let mut proven = proven.into_inner().expect("no panics hold the lock");
+    proven.sort_by_key(|&(index, _)| index);
+    for (index, result) in proven {
         match result {
             Ok(point) => points.push((index, point)),
             Err(at) => {
