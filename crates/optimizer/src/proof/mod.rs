@@ -387,13 +387,6 @@ pub struct Tiling {
     tree: Vec<Node>,
 }
 
-impl Tiling {
-    /// How many boxes were proven without a split.
-    pub fn leaves(&self) -> usize {
-        self.tree.first().map_or(0, |root| root.leaves as usize)
-    }
-}
-
 /// Proves the test on `cell` within `budget` boxes; widths are measured
 /// relative to `cell`.
 fn run<T: search::BoxTest>(test: &mut T, cell: Cell, budget: u64) -> (Verdict, u64) {

@@ -387,7 +387,7 @@ mod tests {
 
     /// `(δ − a)² + (u − b)² + c > 0` on `[0, 1]²`, expanded so that its
     /// natural enclosure overestimates: it holds for `c > 0`, with boxes
-    /// finer near `(a, b)` the smaller `c` is, where no face is monotone.
+    /// finer near `(a, b)` the smaller `c` is.
     struct Bowl {
         c: f64,
     }
@@ -402,8 +402,10 @@ mod tests {
             let value = cell.delta.square() - cell.delta * k(2.0 * A) + cell.u.square()
                 - cell.u * k(2.0 * B)
                 + k(A * A + B * B + self.c);
-            let slope = |x: Interval, m: f64| x * k(2.0) - k(2.0 * m);
-            e.push(value, [slope(cell.delta, A), slope(cell.u, B)]);
+            // A gradient that never shows a monotone face: the search
+            // halves, and only halves.
+            let unknown = Interval::new(-1.0, 1.0);
+            e.push(value, [unknown, unknown]);
             Some(e)
         }
 
@@ -513,6 +515,24 @@ mod tests {
         assert!(matches!(verdict, Verdict::Proven));
         assert_eq!(boxes, 1);
         assert_eq!(leaves_of(&again.unwrap()), vec![whole()]);
+    }
+
+    #[test]
+    fn a_search_along_a_tree_finer_than_it_needs_tests_its_small_boxes() {
+        let (_, _, tree) = search(0.001, None);
+        let tree = tree.unwrap();
+        let recorded = leaves_of(&tree).len() as u64;
+        let (_, scratch, _) = search(0.05, None);
+        let (verdict, along, _) = search(0.05, Some(&tree));
+        assert!(matches!(verdict, Verdict::Proven));
+        // Once a large recorded box is proven whole, the smaller ones are
+        // tested too: the search pays for neither every recorded leaf nor
+        // (as when only large boxes are tested, about 1.6 × here) much
+        // more than a search from scratch.
+        assert!(
+            along < recorded && 4 * along <= 5 * scratch,
+            "{along} boxes along a tree of {recorded} leaves, {scratch} from scratch"
+        );
     }
 
     #[test]
