@@ -501,6 +501,34 @@ fn a_lateral_requirement_no_wheel_meets_is_named_before_any_conflict() {
 }
 
 #[test]
+fn a_band_of_feasible_fractions_narrower_than_the_scan_is_found() {
+    // The conflicting case with a faster tip and a small lateral η: only
+    // fractions near 0.19–0.195 meet both modes, a band narrower than
+    // the fraction scan's step of 1/32.
+    let text = MODES_IN_CONFLICT
+        .replace("max_tip_speed = 9.144000000000002", "max_tip_speed = 30.0")
+        .replace(
+            "lateral = { hurwitz = 0.0 }",
+            "lateral = { hurwitz = 0.001 }",
+        );
+    let (code, doc) = solve_text(&scratch("band"), &text);
+    assert_eq!(code, Some(0), "{}", doc["diagnosis"]);
+    let lightest = doc["points"][0]["wheel_fraction"].as_f64().unwrap();
+    // The same problem on the band alone, where the scan cannot miss it.
+    let narrowed = text.replace(
+        "weight_fraction = [0.0, 0.5]",
+        "weight_fraction = [0.19, 0.196]",
+    );
+    let (code, alone) = solve_text(&scratch("band-alone"), &narrowed);
+    assert_eq!(code, Some(0));
+    let expected = alone["points"][0]["wheel_fraction"].as_f64().unwrap();
+    assert!(
+        (lightest - expected).abs() <= 1e-6 * expected,
+        "lightest {lightest}, on the band alone {expected}"
+    );
+}
+
+#[test]
 fn a_conflict_names_the_longitudinal_requirement_that_binds() {
     let si = std::fs::read_to_string(root().join("problems/container-si.toml")).unwrap();
     let with = |longitudinal: &str| {

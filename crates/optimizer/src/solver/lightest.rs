@@ -16,7 +16,9 @@
 //! when every box left is within the optimality gap of the lightest
 //! candidate, which is then polished by bisection in weight. Without that
 //! monotonicity the weight range is scanned upwards and the first feasible
-//! step bisected.
+//! step bisected; where no step is feasible, the weights where the
+//! longitudinal requirements stop holding are tried, since the weights
+//! that meet both modes can be a band narrower than a step.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -115,7 +117,56 @@ impl Sizing<'_> {
             }
             below = w;
         }
-        None
+        // The fractions that meet both modes can be a band narrower than
+        // a step: a lateral mode that needs a heavy wheel below a pitch
+        // mode that cannot take one. Its heaviest end is where the
+        // longitudinal requirements stop holding, at some radius.
+        let step = (hi - from) / STEPS as f64;
+        self.longitudinal_edges(set, from, hi)
+            .into_iter()
+            .find(|&w| self.feasible_at(set, w))
+            .map(|w| {
+                let below = (w - step).max(from);
+                let below = if self.feasible_at(set, below) {
+                    from
+                } else {
+                    below
+                };
+                (self.bisect(below, w, |w| self.feasible_at(set, w)), None)
+            })
+    }
+
+    /// For each scanned radius, each fraction in `[from, hi]` where the
+    /// longitudinal requirements at `set` stop holding as the wheel gets
+    /// heavier: the heaviest that holds, bracketed on a scan and bisected.
+    fn longitudinal_edges(&self, set: &[CriticalPoint], from: f64, hi: f64) -> Vec<f64> {
+        const SCAN: usize = 16;
+        let holds = |w: f64, r: f64| self.longitudinal_holds(set, &self.inertias(w, r));
+        let mut edges = Vec::new();
+        for r in self.radii(self.settings.radius_scan) {
+            let fractions: Vec<f64> = (0..=SCAN)
+                .map(|k| from + (hi - from) * k as f64 / SCAN as f64)
+                .collect();
+            for pair in fractions.windows(2) {
+                let (mut lo, mut up) = (pair[0], pair[1]);
+                if !holds(lo, r) || holds(up, r) {
+                    continue;
+                }
+                for _ in 0..64 {
+                    let mid = 0.5 * (lo + up);
+                    if up - lo <= self.settings.weight_tolerance * up || mid == lo || mid == up {
+                        break;
+                    }
+                    if holds(mid, r) {
+                        lo = mid;
+                    } else {
+                        up = mid;
+                    }
+                }
+                edges.push(lo);
+            }
+        }
+        edges
     }
 
     /// Bisection between an infeasible (or unknown) fraction and a feasible
