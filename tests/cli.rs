@@ -258,7 +258,6 @@ fn cables_below_the_longitudinal_floor_are_diagnosed_with_the_shortest_stable_ca
 /// wheels, each mode's worst case taken on an envelope grid.
 fn brute_force_best_lateral(problem: &Problem) -> f64 {
     let b = &problem.wheel;
-    let env = &problem.envelope;
     let mut best = f64::NEG_INFINITY;
     for i in 0..=4 {
         let w =
@@ -267,23 +266,13 @@ fn brute_force_best_lateral(problem: &Problem) -> f64 {
             let r = b.radius.lo + (b.radius.hi - b.radius.lo) * j as f64 / 6.0;
             for k in 0..=40 {
                 let spin = b.max_tip_speed / r * k as f64 / 40.0;
-                let mass = problem.system.mass(&Wheel {
+                let wheel = Wheel {
                     shape: b.shape,
                     fraction: w,
                     radius: r,
                     spin,
-                });
-                let mut worst = f64::INFINITY;
-                for a in 0..=10 {
-                    let delta = env.drag_to_weight.lo
-                        + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 10.0;
-                    let flight = problem.system.flight(delta);
-                    for c in 0..=10 {
-                        let l = env.cable_length.lo
-                            + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 10.0;
-                        worst = worst.min(quartic_eta(&model::lateral_quartic(&mass, &flight, l)));
-                    }
-                }
+                };
+                let worst = worst_on_grid(problem, &wheel, Mode::Lateral, 10);
                 best = best.max(worst);
             }
         }
@@ -360,23 +349,20 @@ lateral = { hurwitz = 0.0 }
 longitudinal = { hurwitz = 0.0 }
 "#;
 
-/// The worst η of `mode` over an 11 × 11 grid of the envelope.
-fn worst_on_grid(problem: &Problem, wheel: &Wheel, mode: Mode) -> f64 {
+/// The worst η of `mode` from its quartic over an `(n + 1) × (n + 1)` grid
+/// of the envelope.
+fn worst_on_grid(problem: &Problem, wheel: &Wheel, mode: Mode, n: usize) -> f64 {
     let env = &problem.envelope;
     let mass = problem.system.mass(wheel);
     let mut worst = f64::INFINITY;
-    for a in 0..=10 {
+    for a in 0..=n {
         let delta = env.drag_to_weight.lo
-            + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 10.0;
+            + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / n as f64;
         let flight = problem.system.flight(delta);
-        for c in 0..=10 {
-            let l =
-                env.cable_length.lo + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 10.0;
-            let quartic = match mode {
-                Mode::Lateral => model::lateral_quartic(&mass, &flight, l),
-                Mode::Longitudinal => model::longitudinal_quartic(&mass, &flight, l),
-            };
-            worst = worst.min(quartic_eta(&quartic));
+        for c in 0..=n {
+            let l = env.cable_length.lo
+                + (env.cable_length.hi - env.cable_length.lo) * c as f64 / n as f64;
+            worst = worst.min(quartic_eta(&model::quartic(mode, &mass, &flight, l)));
         }
     }
     worst
@@ -404,13 +390,13 @@ fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
                 radius,
                 spin: 0.0,
             };
-            let pitch_stable = worst_on_grid(&problem, &at_rest, Mode::Longitudinal) > 0.0;
+            let pitch_stable = worst_on_grid(&problem, &at_rest, Mode::Longitudinal, 10) > 0.0;
             for k in 0..=40 {
                 let wheel = Wheel {
                     spin: b.max_tip_speed / radius * k as f64 / 40.0,
                     ..at_rest
                 };
-                let lateral = worst_on_grid(&problem, &wheel, Mode::Lateral);
+                let lateral = worst_on_grid(&problem, &wheel, Mode::Lateral, 10);
                 best_any = best_any.max(lateral);
                 if pitch_stable {
                     best_within = best_within.max(lateral);
@@ -457,9 +443,9 @@ fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
         .flight(conflict["drag_to_weight"].as_f64().unwrap());
     let l = conflict["cable_length"].as_f64().unwrap();
     assert!(quartic_eta(&model::longitudinal_quartic(&mass, &flight, l)) < 0.0);
-    assert!(worst_on_grid(&problem, &conflicting, Mode::Lateral) > 0.0);
+    assert!(worst_on_grid(&problem, &conflicting, Mode::Lateral, 10) > 0.0);
     let best = wheel_of(&diagnosis["best_wheel"]);
-    assert!(worst_on_grid(&problem, &best, Mode::Longitudinal) > 0.0);
+    assert!(worst_on_grid(&problem, &best, Mode::Longitudinal, 10) > 0.0);
     let message = stdout(&out);
     assert!(
         message.contains("conflict") && message.contains("longitudinal"),
@@ -693,29 +679,6 @@ fn bad_input_exits_2_names_the_key_and_writes_nothing() {
     assert!(stderr(&flag).contains("--wheel-fraction: 1.5 is out of range"));
 }
 
-/// Worst lateral η of a design on a dense envelope grid, from the quartic.
-fn worst_lateral(problem: &Problem, wheel: &Wheel) -> f64 {
-    let mass = problem.system.mass(wheel);
-    let env = &problem.envelope;
-    let mut worst = f64::INFINITY;
-    for a in 0..=40 {
-        let delta = env.drag_to_weight.lo
-            + (env.drag_to_weight.hi - env.drag_to_weight.lo) * a as f64 / 40.0;
-        let flight = problem.system.flight(delta);
-        for c in 0..=40 {
-            let l =
-                env.cable_length.lo + (env.cable_length.hi - env.cable_length.lo) * c as f64 / 40.0;
-            worst = worst.min(quartic_eta(&model::quartic(
-                Mode::Lateral,
-                &mass,
-                &flight,
-                l,
-            )));
-        }
-    }
-    worst
-}
-
 #[test]
 fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
     let problem = Problem::from_file(&root().join(EXAMPLE)).unwrap();
@@ -726,9 +689,9 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
         spin,
     };
     // The oracle: η rises with spin, peaks and falls (docs/physics.md).
-    assert!(worst_lateral(&problem, &design(100.0)) >= 0.01);
-    assert!(worst_lateral(&problem, &design(400.0)) < 0.01);
-    assert!(worst_lateral(&problem, &design(10.0)) < 0.01);
+    assert!(worst_on_grid(&problem, &design(100.0), Mode::Lateral, 40) >= 0.01);
+    assert!(worst_on_grid(&problem, &design(400.0), Mode::Lateral, 40) < 0.01);
+    assert!(worst_on_grid(&problem, &design(10.0), Mode::Lateral, 40) < 0.01);
 
     let dir = scratch("check");
     let out = dir.to_str().unwrap();
@@ -749,7 +712,7 @@ fn check_passes_a_good_design_and_fails_one_that_spins_too_fast() {
     let doc: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
     assert_eq!(doc["pass"], true);
     let margin = doc["lateral"]["margin"].as_f64().unwrap();
-    assert!(margin <= worst_lateral(&problem, &design(100.0)) + 1e-12);
+    assert!(margin <= worst_on_grid(&problem, &design(100.0), Mode::Lateral, 40) + 1e-12);
 
     let fast = run(&[
         "check",

@@ -76,15 +76,7 @@ impl Sizing<'_> {
     /// Evenly spaced radii over the allowed range, both ends included.
     pub fn radii(&self, n: usize) -> Vec<f64> {
         let r = &self.problem.wheel.radius;
-        (0..=n)
-            .map(|i| {
-                if i == n {
-                    r.hi
-                } else {
-                    r.lo + (r.hi - r.lo) * i as f64 / n as f64
-                }
-            })
-            .collect()
+        evenly_spaced(r.lo, r.hi, n)
     }
 
     /// A lower bound of the energy over radii `[lo, hi]` at weight fraction
@@ -350,4 +342,42 @@ impl Sizing<'_> {
 
 fn energy(c: &Option<Candidate>) -> f64 {
     c.map_or(f64::INFINITY, |c| c.energy)
+}
+
+/// `n + 1` evenly spaced values from `lo` to `hi`, both ends exact.
+pub(crate) fn evenly_spaced(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|i| {
+            if i == n {
+                hi
+            } else {
+                lo + (hi - lo) * i as f64 / n as f64
+            }
+        })
+        .collect()
+}
+
+/// Bisects between `inside`, which meets a test, and `outside`, which
+/// `fails` (`Some` of why) for, to within `tolerance` or to adjacent
+/// doubles: the last point found to meet it, and why the last point found
+/// not to failed (`None` when bisection found none).
+pub(crate) fn boundary<F>(
+    mut inside: f64,
+    mut outside: f64,
+    tolerance: f64,
+    mut fails: impl FnMut(f64) -> Option<F>,
+) -> (f64, Option<F>) {
+    let mut why = None;
+    // 64 halvings reach adjacent doubles from any two finite ones.
+    for _ in 0..64 {
+        let mid = 0.5 * (inside + outside);
+        if (outside - inside).abs() <= tolerance || mid == inside || mid == outside {
+            break;
+        }
+        match fails(mid) {
+            None => inside = mid,
+            Some(reason) => (outside, why) = (mid, Some(reason)),
+        }
+    }
+    (inside, why)
 }

@@ -8,6 +8,7 @@ use crate::envelope::{self, EnvelopePoint, GridSize};
 use crate::margins::DesignMargins;
 use crate::requirement::{Kind, Requirement};
 
+use super::design::{boundary, evenly_spaced};
 use super::sizing::Sizing;
 use super::solution::{Conflict, Diagnosis};
 
@@ -146,25 +147,19 @@ impl Sizing<'_> {
         requirement: &Requirement,
     ) -> Option<(EnvelopePoint, Wheel, Option<Requirement>)> {
         let w = self.problem.wheel.weight_fraction;
-        let fraction = |k: usize| {
-            if k == FRACTION_SCAN {
-                w.hi
-            } else {
-                w.lo + (w.hi - w.lo) * k as f64 / FRACTION_SCAN as f64
-            }
-        };
+        let fractions = evenly_spaced(w.lo, w.hi, FRACTION_SCAN);
         let failure = |f: f64, r: f64| self.longitudinal_failure(&self.wheel_at(f, r, 0.0));
         self.radii(self.settings.radius_scan)
             .iter()
             .filter_map(|&r| {
                 let k = (0..=FRACTION_SCAN)
                     .rev()
-                    .find(|&k| failure(fraction(k), r).is_none())?;
-                let (mut meets, mut fails) = (fraction(k), None);
+                    .find(|&k| failure(fractions[k], r).is_none())?;
+                let (mut meets, mut fails) = (fractions[k], None);
                 if k < FRACTION_SCAN {
-                    let above = fraction(k + 1);
+                    let above = fractions[k + 1];
                     let first = failure(above, r).map(|(failed, _)| failed);
-                    let (edge, last) = boundary(meets, above, w.hi - w.lo, |f| {
+                    let (edge, last) = boundary(meets, above, 1e-9 * (w.hi - w.lo), |f| {
                         failure(f, r).map(|(failed, _)| failed)
                     });
                     (meets, fails) = (edge, last.or(first));
@@ -186,22 +181,14 @@ impl Sizing<'_> {
         other: &Requirement,
     ) -> Option<(EnvelopePoint, Wheel)> {
         let w = self.problem.wheel.weight_fraction;
-        let fraction = |k: usize| {
-            if k == FRACTION_SCAN {
-                w.hi
-            } else {
-                w.lo + (w.hi - w.lo) * k as f64 / FRACTION_SCAN as f64
-            }
-        };
+        let fractions = evenly_spaced(w.lo, w.hi, FRACTION_SCAN);
         let meets = |f: f64, r: f64| {
             let worst = self.worst_for(other, Mode::Longitudinal, &self.wheel_at(f, r, 0.0));
             !self.unmet(other, other.express(worst.value))
         };
         let mut best: Option<(EnvelopePoint, Wheel)> = None;
         for r in self.radii(self.settings.radius_scan) {
-            let scan: Vec<(f64, bool)> = (0..=FRACTION_SCAN)
-                .map(|k| (fraction(k), meets(fraction(k), r)))
-                .collect();
+            let scan: Vec<(f64, bool)> = fractions.iter().map(|&f| (f, meets(f, r))).collect();
             let mut candidates: Vec<f64> = scan.iter().filter(|s| s.1).map(|s| s.0).collect();
             for pair in scan.windows(2) {
                 let [(f0, m0), (f1, m1)] = [pair[0], pair[1]];
@@ -209,7 +196,7 @@ impl Sizing<'_> {
                     continue;
                 }
                 let (inside, outside) = if m0 { (f0, f1) } else { (f1, f0) };
-                let (edge, _) = boundary(inside, outside, w.hi - w.lo, |f| {
+                let (edge, _) = boundary(inside, outside, 1e-9 * (w.hi - w.lo), |f| {
                     (!meets(f, r)).then_some(())
                 });
                 candidates.push(edge);
@@ -279,6 +266,21 @@ impl Sizing<'_> {
         }
     }
 
+    /// The diagnosis of `requirement` in `conflict`: `best` and its wheel
+    /// are the best over the wheels that meet the conflicting requirement.
+    fn in_conflict(
+        &self,
+        mode: Mode,
+        requirement: &Requirement,
+        (best, wheel): (EnvelopePoint, Wheel),
+        conflict: Conflict,
+    ) -> Diagnosis {
+        Diagnosis {
+            conflict: Some(Box::new(conflict)),
+            ..self.diagnosis(mode, requirement, best, wheel)
+        }
+    }
+
     /// Why nothing is feasible: a longitudinal requirement no allowed `B'`
     /// meets, else one that only wheels failing another longitudinal one
     /// meet, else a lateral one no allowed wheel meets, else a lateral one
@@ -305,14 +307,17 @@ impl Sizing<'_> {
                 self.best_longitudinal_meeting(requirement, &other)
                 && self.unmet(requirement, requirement.express(within.value))
             {
-                return Diagnosis {
-                    conflict: Some(Box::new(Conflict {
-                        requirement: other,
-                        wheel,
-                        worst,
-                    })),
-                    ..self.diagnosis(Mode::Longitudinal, requirement, within, within_wheel)
+                let conflict = Conflict {
+                    requirement: other,
+                    wheel,
+                    worst,
                 };
+                return self.in_conflict(
+                    Mode::Longitudinal,
+                    requirement,
+                    (within, within_wheel),
+                    conflict,
+                );
             }
         }
         // Every requirement no allowed wheel meets alone comes first; then
@@ -356,14 +361,17 @@ impl Sizing<'_> {
                                     .then_some((binding, EnvelopePoint { value, ..worst }))
                             })
                             .unwrap_or((first_failed, first_worst));
-                        return Diagnosis {
-                            conflict: Some(Box::new(Conflict {
-                                requirement: failed,
-                                wheel,
-                                worst,
-                            })),
-                            ..self.diagnosis(Mode::Lateral, requirement, within, within_wheel)
+                        let conflict = Conflict {
+                            requirement: failed,
+                            wheel,
+                            worst,
                         };
+                        return self.in_conflict(
+                            Mode::Lateral,
+                            requirement,
+                            (within, within_wheel),
+                            conflict,
+                        );
                     }
                     (best, wheel) = (within, within_wheel);
                 }
@@ -396,31 +404,6 @@ impl Sizing<'_> {
     }
 }
 
-/// Bisects between `inside`, which meets a test, and `outside`, which
-/// `fails` (`Some` of why) for, to within `1e-9 · scale` or to adjacent
-/// doubles: the last point found to meet it, and why the last point found
-/// not to failed (`None` when bisection found none).
-fn boundary<F>(
-    mut inside: f64,
-    mut outside: f64,
-    scale: f64,
-    mut fails: impl FnMut(f64) -> Option<F>,
-) -> (f64, Option<F>) {
-    let mut why = None;
-    // 64 halvings reach adjacent doubles from any two finite ones.
-    for _ in 0..64 {
-        let mid = 0.5 * (inside + outside);
-        if (outside - inside).abs() <= 1e-9 * scale || mid == inside || mid == outside {
-            break;
-        }
-        match fails(mid) {
-            None => inside = mid,
-            Some(reason) => (outside, why) = (mid, Some(reason)),
-        }
-    }
-    (inside, why)
-}
-
 /// The grid of the root-based margins, which cost more than `η`.
 fn coarse() -> GridSize {
     GridSize {
@@ -431,16 +414,16 @@ fn coarse() -> GridSize {
 
 #[cfg(test)]
 mod tests {
-    use super::boundary;
+    use crate::solver::design::boundary;
 
     #[test]
     fn bisection_finds_the_edge_and_why_beyond_it_fails() {
         let edge = 0.3;
-        let (found, why) = boundary(0.0, 1.0, 1.0, |f| (f > edge).then_some(f));
+        let (found, why) = boundary(0.0, 1.0, 1e-9, |f| (f > edge).then_some(f));
         assert!(found <= edge && edge - found <= 1e-9, "{found}");
         assert!(why.is_some_and(|f| f > edge && f - edge <= 2e-9));
         // Either way round.
-        let (found, _) = boundary(1.0, 0.0, 1.0, |f| (f < edge).then_some(()));
+        let (found, _) = boundary(1.0, 0.0, 1e-9, |f| (f < edge).then_some(()));
         assert!(found >= edge && found - edge <= 1e-9, "{found}");
     }
 
@@ -450,13 +433,13 @@ mod tests {
         // doubles there: it once looped for ever.
         let (lo, hi) = (0.15336891, 0.15336892);
         let mut calls = 0;
-        let (found, _) = boundary(lo, hi, hi - lo, |f| {
+        let (found, _) = boundary(lo, hi, 1e-9 * (hi - lo), |f| {
             calls += 1;
             (f > lo).then_some(())
         });
         assert_eq!(found, lo);
         assert!(calls <= 64, "{calls} tests");
-        let (found, why) = boundary(lo, lo.next_up(), 1e-30, |_| Some(()));
+        let (found, why) = boundary(lo, lo.next_up(), 1e-39, |_| Some(()));
         assert_eq!((found, why), (lo, None));
     }
 }

@@ -25,7 +25,7 @@ use std::collections::BinaryHeap;
 
 use model::family::Inertias;
 
-use super::design::BestAtWeight;
+use super::design::{BestAtWeight, boundary, evenly_spaced};
 use super::exchange::{Check, EXCHANGE_ROUNDS};
 use super::sizing::{CriticalPoint, Sizing};
 use super::solution::FrontPoint;
@@ -144,26 +144,16 @@ impl Sizing<'_> {
         let holds = |w: f64, r: f64| self.longitudinal_holds(set, &self.inertias(w, r));
         let mut edges = Vec::new();
         for r in self.radii(self.settings.radius_scan) {
-            let fractions: Vec<f64> = (0..=SCAN)
-                .map(|k| from + (hi - from) * k as f64 / SCAN as f64)
-                .collect();
-            for pair in fractions.windows(2) {
-                let (mut lo, mut up) = (pair[0], pair[1]);
+            for pair in evenly_spaced(from, hi, SCAN).windows(2) {
+                let (lo, up) = (pair[0], pair[1]);
                 if !holds(lo, r) || holds(up, r) {
                     continue;
                 }
-                for _ in 0..64 {
-                    let mid = 0.5 * (lo + up);
-                    if up - lo <= self.settings.weight_tolerance * up || mid == lo || mid == up {
-                        break;
-                    }
-                    if holds(mid, r) {
-                        lo = mid;
-                    } else {
-                        up = mid;
-                    }
-                }
-                edges.push(lo);
+                // To the weight tolerance relative to the lighter end (no
+                // looser than relative to the edge).
+                let tolerance = self.settings.weight_tolerance * lo;
+                let (edge, _) = boundary(lo, up, tolerance, |w| (!holds(w, r)).then_some(()));
+                edges.push(edge);
             }
         }
         edges
