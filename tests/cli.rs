@@ -370,10 +370,7 @@ fn worst_on_grid(problem: &Problem, wheel: &Wheel, mode: Mode, n: usize) -> f64 
 
 #[test]
 fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
-    let dir = scratch("conflict");
-    let path = dir.join("conflict.toml");
-    std::fs::write(&path, MODES_IN_CONFLICT).unwrap();
-    let problem = Problem::from_file(&path).unwrap();
+    let problem = Problem::from_toml_str(MODES_IN_CONFLICT).unwrap();
 
     // Brute force over a grid of wheels: some reach a stable lateral mode,
     // none of those with a stable pitch mode does.
@@ -410,16 +407,8 @@ fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
          stable pitch mode"
     );
 
-    let out_dir = dir.join("out");
-    let out = run(&[
-        "solve",
-        path.to_str().unwrap(),
-        "--out",
-        out_dir.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let (out, doc) = solve_text(&scratch("conflict"), MODES_IN_CONFLICT);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    let doc = json(&out_dir.join("front.json"));
     let diagnosis = &doc["diagnosis"];
     assert_eq!(diagnosis["mode"], "lateral");
     assert!(
@@ -453,8 +442,9 @@ fn requirements_that_conflict_across_the_modes_are_diagnosed_as_a_conflict() {
     );
 }
 
-/// Solves `text` into `dir/out`; the exit code and `front.json`.
-fn solve_text(dir: &Path, text: &str) -> (Option<i32>, serde_json::Value) {
+/// Solves `text` into `dir/out`, quietly; the process's output and
+/// `front.json`.
+fn solve_text(dir: &Path, text: &str) -> (std::process::Output, serde_json::Value) {
     let path = dir.join("problem.toml");
     std::fs::write(&path, text).unwrap();
     let out_dir = dir.join("out");
@@ -465,7 +455,8 @@ fn solve_text(dir: &Path, text: &str) -> (Option<i32>, serde_json::Value) {
         out_dir.to_str().unwrap(),
         "--quiet",
     ]);
-    (out.status.code(), json(&out_dir.join("front.json")))
+    let doc = json(&out_dir.join("front.json"));
+    (out, doc)
 }
 
 #[test]
@@ -478,8 +469,8 @@ fn a_lateral_requirement_no_wheel_meets_is_named_before_any_conflict() {
             "lateral = { hurwitz = 0.0 }",
             "lateral = { hurwitz = 0.001, damping = 0.003 }",
         );
-    let (code, doc) = solve_text(&scratch("unreachable-first"), &text);
-    assert_eq!(code, Some(1));
+    let (out, doc) = solve_text(&scratch("unreachable-first"), &text);
+    assert_eq!(out.status.code(), Some(1));
     let diagnosis = &doc["diagnosis"];
     assert_eq!(diagnosis["kind"], "damping", "{diagnosis}");
     assert!(diagnosis["best_margin"].as_f64().unwrap() < 0.003);
@@ -497,16 +488,16 @@ fn a_band_of_feasible_fractions_narrower_than_the_scan_is_found() {
             "lateral = { hurwitz = 0.0 }",
             "lateral = { hurwitz = 0.001 }",
         );
-    let (code, doc) = solve_text(&scratch("band"), &text);
-    assert_eq!(code, Some(0), "{}", doc["diagnosis"]);
+    let (out, doc) = solve_text(&scratch("band"), &text);
+    assert_eq!(out.status.code(), Some(0), "{}", doc["diagnosis"]);
     let lightest = doc["points"][0]["wheel_fraction"].as_f64().unwrap();
     // The same problem on the band alone, where the scan cannot miss it.
     let narrowed = text.replace(
         "weight_fraction = [0.0, 0.5]",
         "weight_fraction = [0.19, 0.196]",
     );
-    let (code, alone) = solve_text(&scratch("band-alone"), &narrowed);
-    assert_eq!(code, Some(0));
+    let (out, alone) = solve_text(&scratch("band-alone"), &narrowed);
+    assert_eq!(out.status.code(), Some(0));
     let expected = alone["points"][0]["wheel_fraction"].as_f64().unwrap();
     assert!(
         (lightest - expected).abs() <= 1e-6 * expected,
@@ -529,16 +520,16 @@ fn a_conflict_names_the_longitudinal_requirement_that_binds() {
     };
     // With the decay rate alone the lateral requirement is met: that one
     // is not what conflicts.
-    let (code, doc) = solve_text(&scratch("binds-alone"), &with("decay_rate = 5.5e-6"));
+    let (out, doc) = solve_text(&scratch("binds-alone"), &with("decay_rate = 5.5e-6"));
     assert_eq!(
-        (code, &doc["status"]),
+        (out.status.code(), &doc["status"]),
         (Some(0), &serde_json::json!("optimal"))
     );
-    let (code, doc) = solve_text(
+    let (out, doc) = solve_text(
         &scratch("binds"),
         &with("decay_rate = 5.5e-6, damping = 7.2e-6"),
     );
-    assert_eq!(code, Some(1));
+    assert_eq!(out.status.code(), Some(1));
     let conflict = &doc["diagnosis"]["conflict"];
     assert_eq!(conflict["kind"], "damping", "{conflict}");
     assert!(conflict["margin"].as_f64().unwrap() < 7.2e-6, "{conflict}");
@@ -556,14 +547,14 @@ fn longitudinal_requirements_met_alone_but_not_together_are_a_conflict() {
     // Each alone is met: a heavy wheel gives the pitch mode its η, a
     // light one its damping ratio.
     for alone in ["hurwitz = 4.5e-5", "damping = 6.4e-6"] {
-        let (code, doc) = solve_text(&scratch("lon-alone"), &with(alone));
-        assert_eq!(code, Some(0), "{alone}: {}", doc["diagnosis"]);
+        let (out, doc) = solve_text(&scratch("lon-alone"), &with(alone));
+        assert_eq!(out.status.code(), Some(0), "{alone}: {}", doc["diagnosis"]);
     }
-    let (code, doc) = solve_text(
+    let (out, doc) = solve_text(
         &scratch("lon-pair"),
         &with("hurwitz = 4.5e-5, damping = 6.4e-6"),
     );
-    assert_eq!(code, Some(1));
+    assert_eq!(out.status.code(), Some(1));
     let diagnosis = &doc["diagnosis"];
     assert_eq!(diagnosis["mode"], "longitudinal", "{diagnosis}");
     let required = diagnosis["required"].as_f64().unwrap();
