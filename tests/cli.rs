@@ -459,16 +459,22 @@ fn solve_text(dir: &Path, text: &str) -> (std::process::Output, serde_json::Valu
     (out, doc)
 }
 
+/// [`MODES_IN_CONFLICT`] with a tip speed of 30 m/s and the lateral
+/// requirements `lateral`.
+fn conflict_case_at_30_m_s(lateral: &str) -> String {
+    MODES_IN_CONFLICT
+        .replace("max_tip_speed = 9.144000000000002", "max_tip_speed = 30.0")
+        .replace(
+            "lateral = { hurwitz = 0.0 }",
+            &format!("lateral = {{ {lateral} }}"),
+        )
+}
+
 #[test]
 fn a_lateral_requirement_no_wheel_meets_is_named_before_any_conflict() {
     // The conflicting case, with a lateral η that only wheels failing the
     // pitch mode reach and a damping ratio that no wheel reaches at all.
-    let text = MODES_IN_CONFLICT
-        .replace("max_tip_speed = 9.144000000000002", "max_tip_speed = 30.0")
-        .replace(
-            "lateral = { hurwitz = 0.0 }",
-            "lateral = { hurwitz = 0.001, damping = 0.003 }",
-        );
+    let text = conflict_case_at_30_m_s("hurwitz = 0.001, damping = 0.003");
     let (out, doc) = solve_text(&scratch("unreachable-first"), &text);
     assert_eq!(out.status.code(), Some(1));
     let diagnosis = &doc["diagnosis"];
@@ -482,12 +488,7 @@ fn a_band_of_feasible_fractions_narrower_than_the_scan_is_found() {
     // The conflicting case with a faster tip and a small lateral η: only
     // fractions near 0.19–0.195 meet both modes, a band narrower than
     // the fraction scan's step of 1/32.
-    let text = MODES_IN_CONFLICT
-        .replace("max_tip_speed = 9.144000000000002", "max_tip_speed = 30.0")
-        .replace(
-            "lateral = { hurwitz = 0.0 }",
-            "lateral = { hurwitz = 0.001 }",
-        );
+    let text = conflict_case_at_30_m_s("hurwitz = 0.001");
     let (out, doc) = solve_text(&scratch("band"), &text);
     assert_eq!(out.status.code(), Some(0), "{}", doc["diagnosis"]);
     let lightest = doc["points"][0]["wheel_fraction"].as_f64().unwrap();
